@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(grist VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with optimisation unless the user asks otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GRIST_NATIVE "Tune for the building machine (-march=native)" ON)
+option(GRIST_BUILD_TESTS "Build the tests" ON)
+option(GRIST_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(grist_warnings INTERFACE)
+target_compile_options(grist_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+set(GRIST_OPT_FLAGS -O3)
+if(GRIST_NATIVE)
+  list(APPEND GRIST_OPT_FLAGS -march=native)
+endif()
+
+add_subdirectory(src/grist)
+add_subdirectory(apps/grist)
+if(GRIST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRIST_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,91 @@
+// grist command line: run a scenario, or check it and print derived numbers.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "grist/core/constants.hpp"
+#include "grist/core/error.hpp"
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/simulation.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitRunFailed = 3;
+
+int check(const std::string& file) {
+  const grist::Scenario s = grist::loadScenario(file);
+  const grist::DerivedNumbers d = grist::Simulation::derive(s);
+  fmt::print("scenario        {} ({})\n", s.name, file);
+  fmt::print("materials       {}\n", s.materials.size());
+  fmt::print("contact model   normal {}, tangential {}, rolling {}, damping {}\n",
+             grist::toString(s.contactModel.normal), grist::toString(s.contactModel.tangential),
+             grist::toString(s.contactModel.rolling),
+             s.contactModel.damping == grist::DampingMapping::Exact ? "exact" : "tsuji");
+  for (const auto& t : s.templates)
+    fmt::print("template        {}: sphere, diameter {}, material {}\n", t.name, t.diameter.describe(),
+               s.materials[t.material].name);
+  fmt::print("walls           {}\n", s.walls.size());
+  fmt::print("particles       {} planned ({:.4g} kg) at start\n", d.plannedParticles, d.plannedMass);
+  fmt::print("rayleigh step   {:.4g} s\n", d.rayleighTime);
+  fmt::print("time step       {:.4g} s ({})\n", d.timestep,
+             s.timestep.automatic ? fmt::format("auto, {} x Rayleigh", s.timestep.value) : std::string("given"));
+  fmt::print("collision time  {:.4g} s (Hertz, smallest pair at {:.3g} m/s) = {:.0f} steps\n", d.collisionTime,
+             d.expectedSpeed, d.collisionTime / d.timestep);
+  double total = 0;
+  for (const auto& st : s.stages) total += st.duration > 0 ? st.duration : st.maxTime;
+  fmt::print("simulated time  up to {:.4g} s = {:.0f} steps\n", total, total / d.timestep);
+  for (const auto& w : d.warnings) fmt::print("warning: {}\n", w);
+  return 0;
+}
+
+int run(const std::string& file, const std::string& out, int threads, bool quiet) {
+  grist::Scenario s = grist::loadScenario(file);
+  grist::RunOptions o;
+  o.outputDirectory = out;
+  o.threads = threads;
+  o.progress = !quiet;
+  grist::Simulation sim(std::move(s), o);
+  const std::string dir = sim.run();
+  fmt::print("finished: t = {:.6g} s, {} steps, {} particles; results in {}\n", sim.time(), sim.steps(),
+             sim.particles().size(), (std::filesystem::path(dir) / "results.json").string());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"grist: discrete element simulation of grains and bulk materials"};
+  app.require_subcommand(1);
+  std::string file, out;
+  int threads = 0;
+  bool quiet = false;
+  CLI::App* runCmd = app.add_subcommand("run", "run a scenario");
+  runCmd->add_option("file", file, "scenario YAML file")->required();
+  runCmd->add_option("--out", out, "output folder (overrides output.directory)");
+  runCmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  runCmd->add_flag("--quiet", quiet, "no progress line");
+  CLI::App* checkCmd = app.add_subcommand("check", "validate a scenario and print derived numbers");
+  checkCmd->add_option("file", file, "scenario YAML file")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    if (*checkCmd) return check(file);
+    return run(file, out, threads, quiet);
+  } catch (const grist::Error& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const grist::RunError& e) {
+    std::fprintf(stderr, "run failed: %s\n", e.what());
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitRunFailed;
+  }
+}

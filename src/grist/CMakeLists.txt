@@ -1,0 +1,31 @@
+# The grist library, one folder per layer (DESIGN.md "Layers").
+add_library(grist_lib STATIC
+  core/error.cpp
+  material/material.cpp
+  particles/particle_store.cpp
+  particles/size_distribution.cpp
+  geometry/surface.cpp
+  geometry/wall.cpp
+  neighbor/cell_grid.cpp
+  neighbor/neighbor_list.cpp
+  contact/contact_model.cpp
+  contact/restitution_map.cpp
+  integrate/timestep.cpp
+  analysis/bulk_measures.cpp
+  scenario/yaml_reader.cpp
+  scenario/scenario.cpp
+  io/atomic_file.cpp
+  io/csv_table.cpp
+  io/pvd_writer.cpp
+  io/vtk_writer.cpp
+  sim/simulation.cpp
+  sim/force_loops.cpp
+  sim/inserter.cpp
+  sim/output_writer.cpp
+  sim/run.cpp
+)
+target_include_directories(grist_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(grist_lib
+  PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+  PRIVATE grist_warnings)
+target_compile_options(grist_lib PRIVATE ${GRIST_OPT_FLAGS})

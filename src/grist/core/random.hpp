@@ -1,0 +1,37 @@
+// Random streams. std::uniform_real_distribution and friends are
+// implementation-defined, so results would differ between standard
+// libraries; we map the raw 64-bit engine output ourselves.
+#pragma once
+#include <cstdint>
+#include <random>
+
+namespace grist {
+
+class RandomStream {
+ public:
+  explicit RandomStream(std::uint64_t seed) : engine_(seed) {}
+  /// Uniform in [0, 1) with 53 random bits.
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  /// Uniform in (0, 1): safe as an argument of log or an inverse CDF.
+  double open01() {
+    double u;
+    do u = uniform(); while (u <= 0.0);
+    return u;
+  }
+  std::uint64_t next() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+/// Derive an independent stream seed from a master seed and a stream index
+/// (splitmix64 finaliser), so streams do not depend on the order of use.
+inline std::uint64_t streamSeed(std::uint64_t master, std::uint64_t index) {
+  std::uint64_t z = master + 0x9E3779B97F4A7C15ull * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace grist

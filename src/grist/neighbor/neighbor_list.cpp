@@ -1,0 +1,125 @@
+#include "grist/neighbor/neighbor_list.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace grist {
+
+namespace {
+// Forward half stencil: the own cell (partners j > i) and the 13 neighbours
+// with a larger linear cell index, visited in increasing index order so each
+// partner list comes out sorted by j.
+template <class Visit>
+void forEachForwardCell(const CellGrid& g, std::uint32_t c, Visit&& visit) {
+  int cx, cy, cz;
+  g.coords(c, cx, cy, cz);
+  visit(c, true);
+  if (cx + 1 < g.nx()) visit(g.index(cx + 1, cy, cz), false);
+  if (cy + 1 < g.ny())
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int x = cx + dx;
+      if (x >= 0 && x < g.nx()) visit(g.index(x, cy + 1, cz), false);
+    }
+  if (cz + 1 < g.nz())
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = cy + dy;
+      if (y < 0 || y >= g.ny()) continue;
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = cx + dx;
+        if (x >= 0 && x < g.nx()) visit(g.index(x, y, cz + 1), false);
+      }
+    }
+}
+}  // namespace
+
+void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& cellStart,
+                       const std::vector<std::uint32_t>& cellOfParticle, const std::vector<Vec3>& pos,
+                       const std::vector<double>& radius, double skin, NeighborList& list) {
+  const std::uint32_t n = static_cast<std::uint32_t>(pos.size());
+  std::vector<std::uint32_t> count(n + 1, 0);
+
+  auto scan = [&](std::uint32_t i, auto&& emit) {
+    const Vec3 xi = pos[i];
+    const double ri = radius[i] + skin;
+    forEachForwardCell(grid, cellOfParticle[i], [&](std::uint32_t c, bool own) {
+      std::uint32_t b = own ? i + 1 : cellStart[c];
+      const std::uint32_t e = cellStart[c + 1];
+      for (std::uint32_t j = b; j < e; ++j) {
+        const double cut = ri + radius[j];
+        if (norm2(xi - pos[j]) < cut * cut) emit(j);
+      }
+    });
+  };
+
+#pragma omp parallel for schedule(static)
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::uint32_t k = 0;
+    scan(i, [&](std::uint32_t) { ++k; });
+    count[i + 1] = k;
+  }
+  list.start.assign(n + 1, 0);
+  for (std::uint32_t i = 0; i < n; ++i) list.start[i + 1] = list.start[i] + count[i + 1];
+  const std::size_t np = list.start[n];
+  list.partner.resize(np);
+#pragma omp parallel for schedule(static)
+  for (std::uint32_t i = 0; i < n; ++i) {
+    std::uint32_t k = list.start[i];
+    scan(i, [&](std::uint32_t j) { list.partner[k++] = j; });
+  }
+  // Reverse index, in increasing pair order for each j.
+  list.reverseStart.assign(n + 1, 0);
+  for (std::uint32_t j : list.partner) ++list.reverseStart[j + 1];
+  for (std::uint32_t i = 0; i < n; ++i) list.reverseStart[i + 1] += list.reverseStart[i];
+  list.reversePair.resize(np);
+  std::vector<std::uint32_t> fill(list.reverseStart.begin(), list.reverseStart.end() - 1);
+  for (std::uint32_t p = 0; p < np; ++p) list.reversePair[fill[list.partner[p]]++] = p;
+
+  list.history.assign(np, ContactHistory{});
+  list.output.assign(np, PairOutput{});
+}
+
+std::vector<HistoryRecord> collectHistory(const NeighborList& list) {
+  std::vector<HistoryRecord> out;
+  const std::uint32_t n = list.start.empty() ? 0 : static_cast<std::uint32_t>(list.start.size() - 1);
+  for (std::uint32_t i = 0; i < n; ++i)
+    for (std::uint32_t p = list.start[i]; p < list.start[i + 1]; ++p)
+      if (!list.history[p].empty()) out.push_back({i, list.partner[p], list.history[p]});
+  return out;
+}
+
+void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<std::uint32_t>& oldToNew,
+                    NeighborList& list) {
+  constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
+  const std::uint32_t n = static_cast<std::uint32_t>(list.start.size() - 1);
+  // Re-key each record by (min, max) of the new indices; the history is
+  // defined from the first member's side, so a swap mirrors it.
+  std::vector<HistoryRecord> rekeyed;
+  rekeyed.reserve(saved.size());
+  for (const auto& r : saved) {
+    const std::uint32_t a = oldToNew[r.i], b = oldToNew[r.j];
+    if (a == kGone || b == kGone) continue;
+    if (a < b) rekeyed.push_back({a, b, r.h});
+    else rekeyed.push_back({b, a, r.h.mirrored()});
+  }
+  // Bucket by first index (counting sort), then match against each sorted partner list.
+  std::vector<std::uint32_t> bstart(n + 1, 0);
+  for (const auto& r : rekeyed) ++bstart[r.i + 1];
+  for (std::uint32_t i = 0; i < n; ++i) bstart[i + 1] += bstart[i];
+  std::vector<std::uint32_t> fill(bstart.begin(), bstart.end() - 1);
+  std::vector<const HistoryRecord*> bucket(rekeyed.size());
+  for (const auto& r : rekeyed) bucket[fill[r.i]++] = &r;
+#pragma omp parallel for schedule(static)
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = bstart[i]; k < bstart[i + 1]; ++k) {
+      const HistoryRecord* r = bucket[k];
+      const auto first = list.partner.begin() + list.start[i];
+      const auto last = list.partner.begin() + list.start[i + 1];
+      const auto it = std::lower_bound(first, last, r->j);
+      // A contact no longer in the candidate list has separated by more than
+      // the skin: its history ends, as it would at separation.
+      if (it != last && *it == r->j) list.history[static_cast<std::size_t>(it - list.partner.begin())] = r->h;
+    }
+  }
+}
+
+}  // namespace grist

@@ -1,0 +1,51 @@
+// Verlet neighbour list: for each particle i the partners j > i within
+// r_i + r_j + skin, in CSR form, sorted by j. Each candidate pair owns a
+// slot for its contact history and for the force it produced this step, so
+// threads never write to shared particle data; a reverse index lets each
+// particle gather the pairs in which it is the second member, in a fixed
+// order (results do not depend on the thread count).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "grist/contact/contact_history.hpp"
+#include "grist/core/vec3.hpp"
+#include "grist/neighbor/cell_grid.hpp"
+
+namespace grist {
+
+/// Force and torques one pair produced this step (on i; j gets -force).
+struct PairOutput {
+  Vec3 force, torqueI, torqueJ;
+};
+
+struct NeighborList {
+  std::vector<std::uint32_t> start;    ///< n+1 offsets
+  std::vector<std::uint32_t> partner;  ///< j of each pair
+  std::vector<std::uint32_t> reverseStart, reversePair;  ///< pairs in which a particle is j
+  std::vector<ContactHistory> history;
+  std::vector<PairOutput> output;
+
+  std::size_t pairs() const { return partner.size(); }
+};
+
+/// Build the list for particles already sorted by cell (cellStart from CellGrid::sortByCell).
+void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& cellStart,
+                       const std::vector<std::uint32_t>& cellOfParticle, const std::vector<Vec3>& pos,
+                       const std::vector<double>& radius, double skin, NeighborList& list);
+
+/// A contact's history detached from the list, keyed by particle indices.
+struct HistoryRecord {
+  std::uint32_t i, j;
+  ContactHistory h;
+};
+
+/// Non-empty histories of `list`, keyed by the current indices.
+std::vector<HistoryRecord> collectHistory(const NeighborList& list);
+
+/// Put saved histories back into a freshly built list. `oldToNew` maps the
+/// indices of the records to the new ones (UINT32_MAX: particle removed).
+void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<std::uint32_t>& oldToNew,
+                    NeighborList& list);
+
+}  // namespace grist

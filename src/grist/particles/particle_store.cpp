@@ -1,0 +1,59 @@
+#include "grist/particles/particle_store.hpp"
+
+#include "grist/core/constants.hpp"
+
+namespace grist {
+
+std::size_t ParticleStore::add(std::int64_t pid, int templ, int mat, double r, double density, const Vec3& x,
+                               const Vec3& v, const Vec3& w) {
+  const double m = density * sphereVolume(r);
+  id.push_back(pid);
+  templateId.push_back(templ);
+  material.push_back(mat);
+  radius.push_back(r);
+  mass.push_back(m);
+  invMass.push_back(1.0 / m);
+  invInertia.push_back(1.0 / (0.4 * m * r * r));  // solid sphere I = 2/5 m r^2
+  position.push_back(x);
+  velocity.push_back(v);
+  omega.push_back(w);
+  force.push_back({});
+  torque.push_back({});
+  return id.size() - 1;
+}
+
+namespace {
+template <class T>
+void applyOrder(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+}  // namespace
+
+void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
+  {
+    std::vector<std::int64_t> s;
+    applyOrder(id, order, s);
+  }
+  {
+    std::vector<int> s;
+    applyOrder(templateId, order, s);
+    applyOrder(material, order, s);
+  }
+  {
+    std::vector<double> s;
+    applyOrder(radius, order, s);
+    applyOrder(mass, order, s);
+    applyOrder(invMass, order, s);
+    applyOrder(invInertia, order, s);
+  }
+  std::vector<Vec3> s;
+  applyOrder(position, order, s);
+  applyOrder(velocity, order, s);
+  applyOrder(omega, order, s);
+  applyOrder(force, order, s);
+  applyOrder(torque, order, s);
+}
+
+}  // namespace grist

@@ -1,0 +1,28 @@
+// Structure-of-arrays storage of spherical particles. Arrays are re-sorted by
+// cell at each neighbour rebuild (permute), so particles that are neighbours
+// in space are neighbours in memory; `id` keeps the identity a user sees.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "grist/core/vec3.hpp"
+
+namespace grist {
+
+struct ParticleStore {
+  std::vector<std::int64_t> id;
+  std::vector<int> templateId;
+  std::vector<int> material;
+  std::vector<double> radius, mass, invMass, invInertia;
+  std::vector<Vec3> position, velocity, omega, force, torque;
+
+  std::size_t size() const { return id.size(); }
+  /// Append one solid sphere of uniform density; returns its index.
+  std::size_t add(std::int64_t pid, int templ, int mat, double r, double density, const Vec3& x,
+                  const Vec3& v, const Vec3& w);
+  /// Reorder so that new index k holds old element order[k] (order may drop elements).
+  void permute(const std::vector<std::uint32_t>& order);
+  double inertia(std::size_t i) const { return 1.0 / invInertia[i]; }
+};
+
+}  // namespace grist

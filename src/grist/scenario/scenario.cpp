@@ -1,0 +1,444 @@
+#include "grist/scenario/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "grist/core/constants.hpp"
+#include "grist/scenario/yaml_reader.hpp"
+
+namespace grist {
+
+namespace {
+
+constexpr long long kMaxParticles = 50'000'000;  // refuse counts that cannot fit a machine
+
+Region parseRegion(const YamlReader& r) {
+  r.requireMap("a region");
+  Region g;
+  const std::string type = r.choice("type", {"box", "cylinder"});
+  if (type == "box") {
+    g.kind = Region::Kind::Box;
+    g.min = r.vec3("min");
+    g.max = r.vec3("max");
+    for (int a = 0; a < 3; ++a)
+      if (!(g.min[a] < g.max[a]))
+        r.failKey("max", "a box with min < max in every component",
+                  fmt::format("min [{}, {}, {}] and max [{}, {}, {}]", g.min.x, g.min.y, g.min.z, g.max.x,
+                              g.max.y, g.max.z));
+  } else {
+    g.kind = Region::Kind::Cylinder;
+    g.radius = r.positive("radius");
+    g.length = r.positive("length");
+    g.base = r.vec3("base", {0, 0, 0});
+    const Vec3 ax = r.vec3("axis", {0, 0, 1});
+    if (norm(ax) == 0) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
+    g.axis = normalized(ax);
+    const Vec3 top = g.base + g.axis * g.length;
+    Vec3 ext;
+    for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));
+    g.min = cwiseMin(g.base, top) - ext;
+    g.max = cwiseMax(g.base, top) + ext;
+  }
+  r.finish();
+  return g;
+}
+
+Material parseMaterial(const YamlReader& r, const std::string& name) {
+  r.requireMap("a material");
+  Material m;
+  m.name = name;
+  m.density = r.positive("density");
+  const std::string which = r.exactlyOne({"youngs_modulus", "shear_modulus"});
+  const YamlReader nu = r.child("poisson_ratio");
+  m.poissonRatio = nu.asNumber();
+  if (!(m.poissonRatio > -1 && m.poissonRatio < 0.5))
+    nu.fail("a Poisson's ratio in (-1, 0.5)", fmt::format("{}", m.poissonRatio));
+  if (which == "youngs_modulus") {
+    m.youngsModulus = r.positive("youngs_modulus");
+    m.shearModulus = m.youngsModulus / (2 * (1 + m.poissonRatio));
+  } else {
+    m.shearModulus = r.positive("shear_modulus");
+    m.youngsModulus = 2 * m.shearModulus * (1 + m.poissonRatio);
+  }
+  r.finish();
+  return m;
+}
+
+double unitInterval(const YamlReader& r, const std::string& key) {
+  const YamlReader c = r.child(key);
+  const double v = c.asNumber();
+  if (!(v > 0 && v <= 1)) c.fail("a restitution coefficient in (0, 1]", fmt::format("{}", v));
+  return v;
+}
+
+ContactModelConfig parseContactModel(const YamlReader& r) {
+  r.requireMap("the contact model");
+  ContactModelConfig c;
+  const std::string n =
+      r.choice("normal", {"hertz_mindlin", "linear_spring_dashpot", "hysteretic_linear"}, "hertz_mindlin");
+  c.normal = n == "hertz_mindlin"           ? NormalModel::HertzMindlin
+             : n == "linear_spring_dashpot" ? NormalModel::LinearSpringDashpot
+                                            : NormalModel::HystereticLinear;
+  const std::string tDefault = c.normal == NormalModel::HertzMindlin ? "mindlin" : "linear";
+  const std::string t = r.choice("tangential", {"mindlin", "linear", "none"}, tDefault);
+  c.tangential = t == "mindlin" ? TangentialModel::Mindlin
+                 : t == "linear" ? TangentialModel::Linear
+                                 : TangentialModel::None;
+  const std::string ro = r.choice("rolling", {"none", "constant_torque", "epsd"}, "none");
+  c.rolling = ro == "none" ? RollingModel::None
+              : ro == "constant_torque" ? RollingModel::ConstantTorque
+                                        : RollingModel::Epsd;
+  c.damping = r.choice("damping", {"exact", "tsuji"}, "exact") == "exact" ? DampingMapping::Exact
+                                                                          : DampingMapping::Tsuji;
+  c.rollingRadius = r.choice("rolling_radius", {"effective", "minimum"}, "effective") == "effective"
+                        ? RollingRadius::Effective
+                        : RollingRadius::Minimum;
+  c.tangentialStiffnessRatio = r.positive("tangential_stiffness_ratio", 2.0 / 7.0);
+  if (c.normal != NormalModel::HertzMindlin) {
+    const std::string k = r.exactlyOne({"stiffness", "collision_time"});
+    if (k == "stiffness") c.normalStiffness = r.positive("stiffness");
+    else c.collisionTime = r.positive("collision_time");
+  }
+  r.finish();
+  return c;
+}
+
+InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
+  r.requireMap("an insertion");
+  InsertSpec in;
+  in.where = r.location();
+  const YamlReader pt = r.child("particles");
+  const std::string tname = pt.asString();
+  for (std::size_t k = 0; k < s.templates.size(); ++k)
+    if (s.templates[k].name == tname) in.particleTemplate = static_cast<int>(k);
+  if (in.particleTemplate < 0) {
+    std::vector<std::string> names;
+    for (const auto& t : s.templates) names.push_back(t.name);
+    const std::string near = closestWord(tname, names);
+    pt.fail("the name of a template under 'particles'", fmt::format("'{}'", tname),
+            near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
+  }
+  in.velocity = r.vec3("velocity", {});
+  in.angularVelocity = r.vec3("angular_velocity", {});
+  in.start = r.nonNegative("start", 0);
+  in.maxAttempts = static_cast<int>(r.integer("max_attempts", 1000));
+  if (in.maxAttempts < 1) r.failKey("max_attempts", "a positive whole number", fmt::format("{}", in.maxAttempts));
+  const std::string mode = r.exactlyOne({"count", "mass", "at", "rate"});
+  if (mode == "at") {
+    in.mode = InsertSpec::Mode::Explicit;
+    const YamlReader at = r.child("at");
+    for (const auto& p : at.items()) in.positions.push_back(p.asVec3());
+    if (in.positions.empty()) at.fail("a non-empty list of [x, y, z] positions", "an empty list");
+    auto perParticle = [&](const std::string& key, std::vector<Vec3>& dst, const Vec3& common) {
+      if (auto c = r.optionalChild(key)) {
+        // One vector for all, or one per particle.
+        if (c->isSequence() && c->node().size() > 0 && c->node()[0].IsSequence()) {
+          for (const auto& v : c->items()) dst.push_back(v.asVec3());
+          if (dst.size() != in.positions.size())
+            c->fail(fmt::format("one [x, y, z] per position ({})", in.positions.size()),
+                    fmt::format("{}", dst.size()));
+          return;
+        }
+        const Vec3 v = c->asVec3();
+        dst.assign(in.positions.size(), v);
+        return;
+      }
+      dst.assign(in.positions.size(), common);
+    };
+    perParticle("velocities", in.velocities, in.velocity);
+    perParticle("angular_velocities", in.angularVelocities, in.angularVelocity);
+    if (auto d = r.optionalChild("diameters")) {
+      in.diameters = d->asNumbers();
+      if (in.diameters.size() != in.positions.size())
+        d->fail(fmt::format("one diameter per position ({})", in.positions.size()),
+                fmt::format("{}", in.diameters.size()));
+      for (double v : in.diameters)
+        if (!(v > 0)) d->fail("positive diameters", fmt::format("{}", v));
+    }
+  } else {
+    in.region = parseRegion(r.child("region"));
+    if (mode == "count") {
+      in.mode = InsertSpec::Mode::Count;
+      const YamlReader c = r.child("count");
+      in.count = c.asInteger();
+      if (in.count < 1) c.fail("a positive whole number of particles", fmt::format("{}", in.count));
+      if (in.count > kMaxParticles)
+        c.fail(fmt::format("at most {} particles (the limit of one run)", kMaxParticles),
+               fmt::format("{}", in.count));
+    } else if (mode == "mass") {
+      in.mode = InsertSpec::Mode::Mass;
+      in.mass = r.positive("mass");
+    } else {
+      in.mode = InsertSpec::Mode::Rate;
+      const YamlReader rate = r.child("rate");
+      rate.requireMap("a rate: {particles_per_second: N} or {kg_per_second: M}");
+      const std::string unit = rate.exactlyOne({"particles_per_second", "kg_per_second"});
+      in.rateIsMass = unit == "kg_per_second";
+      in.rate = rate.positive(unit);
+      rate.finish();
+      in.stop = r.nonNegative("stop", 0);
+      if (in.stop != 0 && in.stop <= in.start)
+        r.failKey("stop", fmt::format("a stop time after start ({} s)", in.start), fmt::format("{}", in.stop));
+      if (auto c = r.optionalChild("count")) in.count = c->asInteger();
+      in.mass = r.nonNegative("total_mass", 0);
+    }
+  }
+  r.finish();
+  return in;
+}
+
+StageSpec parseStage(const YamlReader& r, std::size_t index) {
+  r.requireMap("a stage");
+  StageSpec st;
+  st.name = r.string("name", fmt::format("stage{}", index + 1));
+  if (r.has("duration")) st.duration = r.positive("duration");
+  if (auto u = r.optionalChild("until")) {
+    u->requireMap("stop conditions");
+    if (u->has("kinetic_energy_below")) st.kineticEnergyBelow = u->positive("kinetic_energy_below");
+    st.minTime = u->nonNegative("min_time", 0);
+    if (u->has("max_time")) st.maxTime = u->positive("max_time");
+    else u->fail("a bounded stage: 'max_time' (s) with 'kinetic_energy_below'", "no max_time");
+    u->finish();
+  }
+  if (st.duration == 0 && st.maxTime == 0)
+    r.fail("a stage with 'duration' or 'until: {..., max_time}'", "neither");
+  r.finish();
+  return st;
+}
+
+OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
+  r.requireMap("the output settings");
+  OutputSpec o;
+  o.directory = r.string("directory", "out/" + name);
+  if (o.directory.empty()) r.failKey("directory", "a folder name", "an empty string");
+  o.interval = r.positive("interval");
+  o.vtk = r.boolean("vtk", false);
+  if (auto s = r.optionalChild("series")) {
+    for (const auto& it : s->items()) {
+      const std::string v = it.asString();
+      const std::vector<std::string> known = {"energy", "contacts", "walls", "particles"};
+      if (std::find(known.begin(), known.end(), v) == known.end()) {
+        const std::string near = closestWord(v, known);
+        it.fail("one of: energy, contacts, walls, particles", fmt::format("'{}'", v),
+                near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
+      }
+      o.series.push_back(v);
+    }
+  }
+  if (auto ids = r.optionalChild("particle_ids"))
+    for (const auto& it : ids->items()) o.particleIds.push_back(it.asInteger());
+  o.particlesLayout = r.choice("particles_layout", {"per_interval", "single"}, "per_interval");
+  r.finish();
+  return o;
+}
+
+MeasureSpec parseMeasure(const YamlReader& r) {
+  r.requireMap("a measurement");
+  MeasureSpec m;
+  m.type = r.choice("type", {"packing_fraction", "bed_height"});
+  m.name = r.string("name", m.type);
+  if (m.type == "packing_fraction") m.region = parseRegion(r.child("region"));
+  if (m.type == "bed_height") m.slice = r.positive("slice", 0.0);
+  r.finish();
+  return m;
+}
+
+}  // namespace
+
+bool Region::contains(const Vec3& p) const {
+  if (kind == Kind::Box)
+    return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y && p.z >= min.z && p.z <= max.z;
+  const Vec3 d = p - base;
+  const double h = dot(d, axis);
+  if (h < 0 || h > length) return false;
+  return norm2(d - axis * h) <= radius * radius;
+}
+
+double Region::volume() const {
+  if (kind == Kind::Box) return (max.x - min.x) * (max.y - min.y) * (max.z - min.z);
+  return kPi * radius * radius * length;
+}
+
+int Scenario::materialIndex(const std::string& n) const {
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    if (materials[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+
+const Interaction* Scenario::interaction(int a, int b) const {
+  for (const auto& in : interactions)
+    if ((in.a == a && in.b == b) || (in.a == b && in.b == a)) return &in;
+  return nullptr;
+}
+
+Scenario parseScenario(const std::string& text, const std::string& file) {
+  const YamlReader root = YamlReader::fromString(text, file);
+  Scenario s;
+  s.file = file;
+  std::vector<std::string> materialNames;
+
+  auto materialRef = [&](const YamlReader& node) {
+    const std::string n = node.asString();
+    const int k = s.materialIndex(n);
+    if (k < 0) {
+      const std::string near = closestWord(n, materialNames);
+      node.fail("the name of a material under 'materials'", fmt::format("'{}'", n),
+                near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
+    }
+    return k;
+  };
+
+  {  // simulation
+    const YamlReader sim = root.child("simulation");
+    sim.requireMap("the simulation settings");
+    s.name = sim.string("name");
+    const long long seed = sim.integer("seed", 0);
+    if (seed < 0) sim.failKey("seed", "a whole number >= 0", fmt::format("{}", seed));
+    s.seed = static_cast<unsigned long long>(seed);
+    s.gravity = sim.vec3("gravity", {0, 0, -9.81});
+    const YamlReader ts = sim.child("timestep");
+    if (ts.isMap()) {
+      s.timestep.automatic = true;
+      const YamlReader f = ts.child("auto");
+      s.timestep.value = f.asNumber();
+      if (!(s.timestep.value > 0 && s.timestep.value <= 1))
+        f.fail("a fraction of the Rayleigh time step in (0, 1]", fmt::format("{}", s.timestep.value));
+      ts.finish();
+    } else {
+      s.timestep.automatic = false;
+      s.timestep.value = ts.asNumber();
+      if (!(s.timestep.value > 0)) ts.fail("a positive time step in s", fmt::format("{}", s.timestep.value));
+    }
+    if (auto d = sim.optionalChild("domain")) {
+      Region dom;
+      dom.min = d->vec3("min");
+      dom.max = d->vec3("max");
+      for (int a = 0; a < 3; ++a)
+        if (!(dom.min[a] < dom.max[a])) d->failKey("max", "a domain with min < max", "min >= max");
+      d->finish();
+      s.domain = dom;
+    }
+    s.skinFraction = sim.positive("skin", 0.1);
+    sim.finish();
+  }
+  {  // materials
+    const YamlReader mats = root.child("materials");
+    mats.requireMap("materials by name");
+    for (const auto& n : mats.keys()) {
+      s.materials.push_back(parseMaterial(mats.child(n), n));
+      materialNames.push_back(n);
+    }
+    if (s.materials.empty()) mats.fail("at least one material", "none");
+  }
+  {  // interactions
+    const YamlReader list = root.child("interactions");
+    for (const auto& r : list.items()) {
+      r.requireMap("an interaction");
+      Interaction in;
+      in.where = r.location();
+      const YamlReader between = r.child("between");
+      if (!between.isSequence() || between.node().size() != 2)
+        between.fail("a pair of material names [a, b]", YamlReader::describe(between.node()));
+      in.a = materialRef(between.item(0));
+      in.b = materialRef(between.item(1));
+      if (s.interaction(in.a, in.b))
+        between.fail("one interaction per pair of materials",
+                     fmt::format("a second one for [{}, {}]", s.materials[in.a].name, s.materials[in.b].name));
+      in.restitution = unitInterval(r, "restitution");
+      in.staticFriction = r.nonNegative("static_friction", -1);
+      if (in.staticFriction < 0) r.child("static_friction");  // required: reports it missing
+      in.dynamicFriction = r.nonNegative("dynamic_friction", in.staticFriction);
+      if (in.dynamicFriction > in.staticFriction)
+        r.failKey("dynamic_friction", fmt::format("at most the static friction ({})", in.staticFriction),
+                  fmt::format("{}", in.dynamicFriction));
+      in.rollingFriction = r.nonNegative("rolling_friction", 0);
+      in.rollingDamping = r.nonNegative("rolling_damping", 0.3);
+      in.normalStiffness = r.positive("normal_stiffness", 0.0);
+      r.finish();
+      s.interactions.push_back(in);
+    }
+  }
+  if (auto cm = root.optionalChild("contact_model")) s.contactModel = parseContactModel(*cm);
+  {  // particles
+    const YamlReader parts = root.child("particles");
+    parts.requireMap("particle templates by name");
+    for (const auto& n : parts.keys()) {
+      const YamlReader t = parts.child(n);
+      t.requireMap("a particle template");
+      ParticleTemplate pt;
+      pt.name = n;
+      pt.material = materialRef(t.child("material"));
+      t.choice("shape", {"sphere"});
+      pt.diameter = SizeDistribution::parse(t.child("diameter"));
+      t.finish();
+      s.templates.push_back(std::move(pt));
+    }
+  }
+  if (auto w = root.optionalChild("walls")) {
+    w->requireMap("walls by name");
+    for (const auto& n : w->keys()) {
+      const YamlReader wr = w->child(n);
+      Wall wall = parseWall(wr, n);
+      wall.material = materialRef(wr.child("material"));
+      s.walls.push_back(std::move(wall));
+    }
+  }
+  {  // insert
+    const YamlReader list = root.child("insert");
+    for (const auto& r : list.items()) s.inserts.push_back(parseInsert(r, s));
+    long long total = 0;
+    for (const auto& in : s.inserts) total += in.count;
+    if (total > kMaxParticles)
+      list.fail(fmt::format("at most {} particles in all", kMaxParticles), fmt::format("{}", total));
+  }
+  {  // stages
+    const YamlReader list = root.child("stages");
+    const auto items = list.items();
+    for (std::size_t k = 0; k < items.size(); ++k) s.stages.push_back(parseStage(items[k], k));
+    if (s.stages.empty()) list.fail("at least one stage", "an empty list");
+  }
+  if (auto o = root.optionalChild("output")) s.output = parseOutput(*o, s.name);
+  else {
+    s.output.directory = "out/" + s.name;
+    s.output.interval = 0;
+  }
+  if (auto m = root.optionalChild("measure"))
+    for (const auto& r : m->items()) s.measures.push_back(parseMeasure(r));
+
+  // Every pair of materials that can touch needs an interaction.
+  std::vector<int> particleMats;
+  for (const auto& t : s.templates)
+    if (std::find(particleMats.begin(), particleMats.end(), t.material) == particleMats.end())
+      particleMats.push_back(t.material);
+  for (std::size_t a = 0; a < particleMats.size(); ++a)
+    for (std::size_t b = a; b < particleMats.size(); ++b)
+      if (!s.interaction(particleMats[a], particleMats[b]))
+        throw Error(root.locationOf("interactions"),
+                    fmt::format("an interaction between particle materials '{}' and '{}'",
+                                s.materials[particleMats[a]].name, s.materials[particleMats[b]].name),
+                    "none");
+  if (auto w = root.optionalChild("walls"))
+    for (const auto& wall : s.walls)
+      for (int pm : particleMats)
+        if (!s.interaction(pm, wall.material))
+          throw Error(w->child(wall.name).locationOf("material"),
+                      fmt::format("an interaction between particle material '{}' and wall material '{}'",
+                                  s.materials[pm].name, s.materials[wall.material].name),
+                      "none in 'interactions'");
+  root.finish();
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(SourceLocation{path, 0, "(file)"}, "a readable scenario file", "a file that cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parseScenario(ss.str(), path);
+}
+
+}  // namespace grist

@@ -1,0 +1,106 @@
+// The typed, validated form of a scenario file. Parsing checks everything a
+// run needs before anything is written, so bad input never leaves a
+// half-written output folder.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grist/contact/contact_model.hpp"
+#include "grist/core/vec3.hpp"
+#include "grist/geometry/wall.hpp"
+#include "grist/material/material.hpp"
+#include "grist/particles/size_distribution.hpp"
+
+namespace grist {
+
+struct Region {
+  enum class Kind { Box, Cylinder } kind = Kind::Box;
+  Vec3 min, max;           ///< box corners, or the bounding box of the cylinder
+  Vec3 base, axis{0, 0, 1};  ///< cylinder: centre of the bottom end and unit axis
+  double radius = 0, length = 0;
+  bool contains(const Vec3& p) const;
+  double volume() const;
+};
+
+struct ParticleTemplate {
+  std::string name;
+  int material = -1;
+  SizeDistribution diameter = SizeDistribution::fixed(1e-3);
+};
+
+struct InsertSpec {
+  enum class Mode { Count, Mass, Explicit, Rate };
+  Mode mode = Mode::Count;
+  int particleTemplate = -1;
+  long long count = 0;          ///< Count; Rate: optional total (0 = unlimited)
+  double mass = 0;              ///< Mass, kg; Rate: optional total
+  std::optional<Region> region;
+  std::vector<Vec3> positions, velocities, angularVelocities;  ///< Explicit (per particle)
+  std::vector<double> diameters;   ///< Explicit: optional per-particle diameters
+  Vec3 velocity, angularVelocity;  ///< common initial velocity of generated particles
+  double start = 0;                ///< s
+  double stop = 0;                 ///< s, Rate only (0 = until the end)
+  double rate = 0;                 ///< Rate: particles/s or kg/s
+  bool rateIsMass = false;
+  int maxAttempts = 1000;          ///< random placement tries per particle
+  SourceLocation where;
+};
+
+struct StageSpec {
+  std::string name;
+  double duration = 0;            ///< s; 0 = use maxTime
+  double kineticEnergyBelow = -1; ///< J; < 0 = not used
+  double minTime = 0;             ///< s before the energy criterion may end the stage
+  double maxTime = 0;             ///< s
+};
+
+struct OutputSpec {
+  std::string directory;
+  double interval = 0;           ///< s
+  bool vtk = false;
+  std::vector<std::string> series;  ///< energy, contacts, walls, particles
+  std::vector<long long> particleIds;  ///< empty = all
+  std::string particlesLayout = "per_interval";  ///< or "single"
+};
+
+struct MeasureSpec {
+  std::string type;  ///< packing_fraction, bed_height
+  std::string name;
+  std::optional<Region> region;
+  double slice = 0;  ///< bed_height: slice thickness, m (0 = a quarter of the largest diameter)
+};
+
+struct TimestepSpec {
+  bool automatic = true;
+  double value = 0;  ///< s when fixed, fraction of the Rayleigh step when automatic
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  unsigned long long seed = 0;
+  Vec3 gravity;
+  TimestepSpec timestep;
+  std::optional<Region> domain;
+  double skinFraction = 0.1;  ///< Verlet skin as a fraction of the largest diameter
+  std::vector<Material> materials;
+  std::vector<Interaction> interactions;
+  ContactModelConfig contactModel;
+  std::vector<ParticleTemplate> templates;
+  std::vector<Wall> walls;
+  std::vector<InsertSpec> inserts;
+  std::vector<StageSpec> stages;
+  OutputSpec output;
+  std::vector<MeasureSpec> measures;
+
+  int materialIndex(const std::string& name) const;
+  /// The interaction between materials a and b, or nullptr.
+  const Interaction* interaction(int a, int b) const;
+};
+
+/// Parse and validate a scenario file.
+Scenario loadScenario(const std::string& path);
+Scenario parseScenario(const std::string& text, const std::string& file);
+
+}  // namespace grist

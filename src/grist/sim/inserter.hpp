@@ -1,0 +1,51 @@
+// Particle insertion: explicit lists, a count or a mass at a time, or a rate
+// over time. Random placement is non-overlapping (particles and walls) with a
+// bounded number of tries per particle: a region that cannot take the count
+// fails with a clear error instead of looping.
+#pragma once
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "grist/core/random.hpp"
+#include "grist/scenario/scenario.hpp"
+
+namespace grist {
+
+class Simulation;
+
+class Inserter {
+ public:
+  explicit Inserter(Simulation& sim);
+  /// Insert everything due by time t. Returns true if particles were added.
+  bool insertDue(double t);
+  long long inserted() const { return total_; }
+  /// Rate insertions: particles that could not be placed yet.
+  long long pending() const;
+
+  /// Simulated time between two batches of a rate insertion.
+  static constexpr double kRateBatchInterval = 0.005;
+
+ private:
+  struct State {
+    RandomStream rng{0};
+    long long done = 0;
+    double massDone = 0;
+    bool finished = false;
+    double lastBatch = -1;
+    long long deficit = 0;
+  };
+  void buildHash();
+  bool overlapsAnything(const Vec3& c, double r) const;
+  bool tryPlace(const InsertSpec& in, State& st, double diameter);
+  std::uint64_t key(int x, int y, int z) const;
+  void addToHash(std::uint32_t index);
+
+  Simulation& sim_;
+  std::vector<State> states_;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> hash_;
+  double cell_ = 1;
+  long long total_ = 0;
+};
+
+}  // namespace grist

@@ -1,0 +1,146 @@
+#include "grist/sim/output_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "grist/io/atomic_file.hpp"
+#include "grist/io/vtk_writer.hpp"
+#include "grist/sim/simulation.hpp"
+
+namespace grist {
+
+namespace {
+constexpr double kFlushSeconds = 5.0;
+const char* kParticleHeader = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+
+void appendParticle(std::string& s, const ParticleStore& P, std::size_t i, const double* time) {
+  if (time) s += fmt::format("{},", *time);
+  const Vec3 &x = P.position[i], &v = P.velocity[i], &w = P.omega[i];
+  s += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", P.id[i], x.x, x.y, x.z, v.x, v.y, v.z, w.x, w.y, w.z,
+                   P.radius[i]);
+}
+}  // namespace
+
+OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path directory)
+    : sim_(sim), dir_(std::move(directory)), lastFlush_(std::chrono::steady_clock::now()) {
+  ensureDirectory(dir_);
+  const Scenario& s = sim.scenario();
+  if (wants("energy"))
+    tables_["energy"] = std::make_unique<CsvTable>(std::vector<std::string>{
+        "time", "kinetic_translational", "kinetic_rotational", "potential", "total"});
+  if (wants("contacts"))
+    tables_["contacts"] = std::make_unique<CsvTable>(std::vector<std::string>{
+        "time", "particles", "particle_particle", "particle_wall", "contacts_per_particle", "neighbor_pairs"});
+  if (wants("walls")) {
+    std::vector<std::string> cols = {"time"};
+    for (const auto& w : s.walls)
+      for (const char* c : {"fx", "fy", "fz"}) cols.push_back(w.name + "_" + c);
+    tables_["walls"] = std::make_unique<CsvTable>(cols);
+  }
+  if (wants("particles")) {
+    if (s.output.particlesLayout == "single") particlesLong_ = std::string("time,") + kParticleHeader;
+    else ensureDirectory(dir_ / "particles");
+  }
+  if (s.output.vtk) {
+    ensureDirectory(dir_ / "vtk");
+    // Walls do not move in this version: one file for the whole run.
+    std::vector<Vec3> verts;
+    std::vector<std::array<std::int64_t, 3>> tris;
+    std::vector<std::int64_t> wallId;
+    for (std::size_t w = 0; w < s.walls.size(); ++w)
+      for (const auto& t : tessellate(s.walls[w], sim.domainMin(), sim.domainMax())) {
+        const auto b = static_cast<std::int64_t>(verts.size());
+        verts.insert(verts.end(), {t.a, t.b, t.c});
+        tris.push_back({b, b + 1, b + 2});
+        wallId.push_back(static_cast<std::int64_t>(w));
+      }
+    VtkArray wid{"wall", 1, {}, wallId};
+    writeFileAtomic(dir_ / "vtk" / "walls.vtp", vtkTriangles(verts, tris, {wid}));
+  }
+}
+
+bool OutputWriter::wants(const std::string& series) const {
+  const auto& v = sim_.scenario().output.series;
+  return std::find(v.begin(), v.end(), series) != v.end();
+}
+
+void OutputWriter::frame() {
+  const Scenario& s = sim_.scenario();
+  const double t = sim_.time();
+  if (auto it = tables_.find("energy"); it != tables_.end()) {
+    const Energies e = sim_.energies();
+    it->second->addRow({t, e.translational, e.rotational, e.potential, e.kinetic() + e.potential});
+  }
+  if (auto it = tables_.find("contacts"); it != tables_.end()) {
+    const double n = static_cast<double>(sim_.particles().size());
+    const double pp = static_cast<double>(sim_.particleContacts());
+    it->second->addRow({t, n, pp, static_cast<double>(sim_.wallContacts()), n > 0 ? 2 * pp / n : 0.0,
+                        static_cast<double>(sim_.pairCandidates())});
+  }
+  if (auto it = tables_.find("walls"); it != tables_.end()) {
+    std::vector<double> row = {t};
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+      const Vec3 f = sim_.wallForce(static_cast<int>(w));
+      row.insert(row.end(), {f.x, f.y, f.z});
+    }
+    it->second->addRow(row);
+  }
+  if (wants("particles")) writeParticleRecords();
+  if (s.output.vtk) writeVtk();
+  ++frames_;
+  const auto now = std::chrono::steady_clock::now();
+  if (std::chrono::duration<double>(now - lastFlush_).count() > kFlushSeconds) flush();
+}
+
+void OutputWriter::writeParticleRecords() {
+  const Scenario& s = sim_.scenario();
+  const ParticleStore& P = sim_.particles();
+  // Records are in id order, whatever the memory order after cell sorting.
+  std::vector<std::size_t> rows;
+  if (s.output.particleIds.empty()) {
+    rows.resize(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i) rows[i] = i;
+    std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return P.id[a] < P.id[b]; });
+  } else {
+    for (long long id : s.output.particleIds)
+      if (const long long i = sim_.indexOf(id); i >= 0) rows.push_back(static_cast<std::size_t>(i));
+  }
+  const double t = sim_.time();
+  if (s.output.particlesLayout == "single") {
+    for (std::size_t i : rows) appendParticle(particlesLong_, P, i, &t);
+    return;
+  }
+  std::string csv = fmt::format("# time = {}\n", t) + kParticleHeader;
+  for (std::size_t i : rows) appendParticle(csv, P, i, nullptr);
+  writeFileAtomic(dir_ / "particles" / fmt::format("particles_{:06d}.csv", frames_), csv);
+}
+
+void OutputWriter::writeVtk() {
+  const ParticleStore& P = sim_.particles();
+  const std::size_t n = P.size();
+  VtkArray id{"id", 1, {}, {}}, radius{"radius", 1, {}, {}}, vel{"velocity", 3, {}, {}},
+      omega{"angular_velocity", 3, {}, {}}, force{"force", 3, {}, {}};
+  for (std::size_t i = 0; i < n; ++i) {
+    id.i64.push_back(P.id[i]);
+    radius.f64.push_back(P.radius[i]);
+    for (int a = 0; a < 3; ++a) {
+      vel.f64.push_back(P.velocity[i][a]);
+      omega.f64.push_back(P.omega[i][a]);
+      force.f64.push_back(P.force[i][a] - P.mass[i] * sim_.scenario().gravity[a]);  // contact force only
+    }
+  }
+  const std::string name = fmt::format("particles_{:06d}.vtp", frames_);
+  writeFileAtomic(dir_ / "vtk" / name, vtkPoints(P.position, {id, radius, vel, omega, force}));
+  particlesPvd_.add(sim_.time(), "vtk/" + name);
+  writeFileAtomic(dir_ / "particles.pvd", particlesPvd_.str());
+}
+
+void OutputWriter::flush() {
+  for (const auto& [name, table] : tables_) writeFileAtomic(dir_ / (name + ".csv"), table->str());
+  if (!particlesLong_.empty()) writeFileAtomic(dir_ / "particles.csv", particlesLong_);
+  lastFlush_ = std::chrono::steady_clock::now();
+}
+
+}  // namespace grist

@@ -1,0 +1,143 @@
+// Simulation::run: stages in order, output every interval, a progress line,
+// then the measurements and results.json.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "grist/analysis/bulk_measures.hpp"
+#include "grist/io/atomic_file.hpp"
+#include "grist/sim/output_writer.hpp"
+#include "grist/sim/simulation.hpp"
+
+namespace grist {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+double plannedDuration(const Scenario& s) {
+  double t = 0;
+  for (const auto& st : s.stages) t += st.duration > 0 ? st.duration : st.maxTime;
+  return t;
+}
+
+nlohmann::json measure(const Simulation& sim) {
+  nlohmann::json out = nlohmann::json::object();
+  const Scenario& s = sim.scenario();
+  for (const auto& m : s.measures) {
+    nlohmann::json r;
+    r["type"] = m.type;
+    if (m.type == "packing_fraction") {
+      r["value"] = packingFraction(sim.particles(), *m.region);
+      r["unit"] = "-";
+      r["region"] = {{"min", {m.region->min.x, m.region->min.y, m.region->min.z}},
+                     {"max", {m.region->max.x, m.region->max.y, m.region->max.z}}};
+    } else if (m.type == "bed_height") {
+      double dmax = 0;
+      for (const auto& t : s.templates) dmax = std::max(dmax, t.diameter.maxDiameter());
+      const double slice = m.slice > 0 ? m.slice : 0.25 * dmax;
+      const BedHeight b = bedHeight(sim.particles(), s.gravity, slice);
+      r["value"] = b.height;
+      r["unit"] = "m";
+      r["slice"] = slice;
+      r["bottom"] = b.bottom;
+      r["solid_volume"] = b.solidVolume;
+    }
+    out[m.name] = r;
+  }
+  return out;
+}
+}  // namespace
+
+std::string Simulation::run() {
+  const auto wall0 = Clock::now();
+  setup();
+  for (const auto& w : derived_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  const std::string dir = options_.outputDirectory.empty() ? scenario_.output.directory : options_.outputDirectory;
+  std::unique_ptr<OutputWriter> out;
+  if (options_.writeOutput) out = std::make_unique<OutputWriter>(*this, dir);
+  const double interval = scenario_.output.interval;
+  long long nextFrame = 0;
+  auto maybeOutput = [&]() {
+    if (!out || interval <= 0) return;
+    if (time_ + 0.5 * dt_ >= static_cast<double>(nextFrame) * interval) {
+      out->frame();
+      while (static_cast<double>(nextFrame) * interval <= time_ + 0.5 * dt_) ++nextFrame;
+    }
+  };
+  maybeOutput();
+
+  const double planned = plannedDuration(scenario_);
+  auto lastProgress = Clock::now();
+  long long lastSteps = steps_;
+  nlohmann::json stagesJson = nlohmann::json::array();
+  for (const auto& st : scenario_.stages) {
+    const double t0 = time_;
+    bool armed = false;
+    std::string reason;
+    for (;;) {
+      step();
+      maybeOutput();
+      const double elapsed = time_ - t0;
+      if (st.kineticEnergyBelow > 0) {
+        // Armed once the bed has moved: particles inserted at rest start
+        // below any threshold and must not end the stage at once.
+        if (kinetic_ > st.kineticEnergyBelow) armed = true;
+        if (armed && elapsed >= st.minTime && kinetic_ < st.kineticEnergyBelow) { reason = "kinetic_energy_below"; break; }
+      }
+      if (st.duration > 0 && elapsed >= st.duration - 0.5 * dt_) { reason = "duration"; break; }
+      if (st.maxTime > 0 && elapsed >= st.maxTime - 0.5 * dt_) { reason = "max_time"; break; }
+      if (options_.progress) {
+        const auto now = Clock::now();
+        const double since = std::chrono::duration<double>(now - lastProgress).count();
+        if (since >= 2.0) {
+          const double sps = static_cast<double>(steps_ - lastSteps) / since;
+          const double eta = sps > 0 ? (planned - time_) / (sps * dt_) : 0.0;
+          std::fprintf(stderr, "[%s] t = %.4f s  %.0f steps/s  %zu particles  %zu contacts  ETA %.0f s\n",
+                       st.name.c_str(), time_, sps, particles_.size(), particleContacts() + wallContacts(), eta);
+          lastProgress = now;
+          lastSteps = steps_;
+        }
+      }
+    }
+    stagesJson.push_back({{"name", st.name}, {"end_time", time_}, {"ended_by", reason}, {"steps", steps_}});
+  }
+  if (out && interval > 0 && out->frames() > 0) {
+    // Always record the final state as the last frame.
+    out->frame();
+  }
+  const double wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  nlohmann::json results;
+  results["scenario"] = scenario_.file;
+  results["name"] = scenario_.name;
+  results["seed"] = scenario_.seed;
+  results["status"] = "completed";
+  results["time"] = time_;
+  results["steps"] = steps_;
+  results["timestep"] = dt_;
+  results["rayleigh_timestep"] = derived_.rayleighTime;
+  results["particles"] = particles_.size();
+  results["particles_removed"] = removed_;
+  results["particle_particle_contacts"] = particleContacts();
+  results["particle_wall_contacts"] = wallContacts();
+  results["neighbor_rebuilds"] = rebuilds_;
+  results["stages"] = stagesJson;
+  const Energies e = energies();
+  results["energy"] = {{"kinetic_translational", e.translational}, {"kinetic_rotational", e.rotational},
+                       {"potential", e.potential}};
+  results["measurements"] = measure(*this);
+  results["performance"] = {{"wall_seconds", wallSeconds},
+                            {"particle_steps_per_second",
+                             wallSeconds > 0 ? static_cast<double>(particles_.size()) * steps_ / wallSeconds : 0.0}};
+  if (!derived_.warnings.empty()) results["warnings"] = derived_.warnings;
+  if (out) {
+    out->flush();
+    writeFileAtomic(std::filesystem::path(dir) / "results.json", results.dump(2) + "\n");
+  }
+  lastResults_ = results.dump();
+  return dir;
+}
+
+}  // namespace grist

@@ -1,0 +1,363 @@
+#include "grist/sim/simulation.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "grist/core/constants.hpp"
+#include "grist/integrate/timestep.hpp"
+#include "grist/sim/inserter.hpp"
+
+namespace grist {
+
+namespace {
+constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
+constexpr std::size_t kBlock = 1024;  // fixed reduction blocks: sums independent of the thread count
+
+/// Deterministic parallel sum: fixed blocks summed in parallel, blocks added in order.
+template <class F>
+double blockedSum(std::size_t n, F&& term) {
+  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  std::vector<double> partial(nb, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < nb; ++b) {
+    double s = 0;
+    const std::size_t e = std::min(n, (b + 1) * kBlock);
+    for (std::size_t i = b * kBlock; i < e; ++i) s += term(i);
+    partial[b] = s;
+  }
+  double total = 0;
+  for (double p : partial) total += p;
+  return total;
+}
+
+void expand(Vec3& lo, Vec3& hi, const Vec3& p) {
+  lo = cwiseMin(lo, p);
+  hi = cwiseMax(hi, p);
+}
+}  // namespace
+
+Simulation::Simulation(Scenario scenario, RunOptions options)
+    : scenario_(std::move(scenario)), options_(std::move(options)) {
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+}
+
+Simulation::~Simulation() = default;
+
+DerivedNumbers Simulation::derive(const Scenario& s) {
+  DerivedNumbers d;
+  // Rayleigh step of the smallest particle of each template.
+  double tr = std::numeric_limits<double>::infinity();
+  double smallestMass = std::numeric_limits<double>::infinity(), smallestRadius = 0, eStar = 0;
+  for (const auto& t : s.templates) {
+    const Material& m = s.materials[t.material];
+    const double r = 0.5 * t.diameter.minDiameter();
+    tr = std::min(tr, rayleighTimestep(r, m.density, m.shearModulus, m.poissonRatio));
+    const double mass = m.density * sphereVolume(r);
+    if (mass < smallestMass) {
+      smallestMass = mass;
+      smallestRadius = r;
+      eStar = equivalentYoungs(m, m);
+    }
+  }
+  d.rayleighTime = tr;
+  // Highest expected impact speed: the largest insertion speed plus free fall
+  // across the domain height along gravity.
+  double vIns = 0, height = 0;
+  const double g = norm(s.gravity);
+  for (const auto& in : s.inserts) {
+    vIns = std::max(vIns, norm(in.velocity));
+    for (const auto& v : in.velocities) vIns = std::max(vIns, norm(v));
+  }
+  {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto& in : s.inserts) {
+      if (in.region) { expand(lo, hi, in.region->min); expand(lo, hi, in.region->max); }
+      for (const auto& p : in.positions) expand(lo, hi, p);
+    }
+    for (const auto& w : s.walls) { expand(lo, hi, w.boundsMin); expand(lo, hi, w.boundsMax); }
+    if (s.domain) { lo = s.domain->min; hi = s.domain->max; }
+    if (g > 0 && hi.x >= lo.x) height = std::abs(dot(hi - lo, s.gravity / g));
+  }
+  d.expectedSpeed = std::max(vIns + std::sqrt(2 * g * height), 1e-3);
+  if (smallestRadius > 0)
+    d.collisionTime = hertzCollisionTime(0.5 * smallestMass, 0.5 * smallestRadius, eStar, d.expectedSpeed);
+  if (s.timestep.automatic) {
+    d.timestep = s.timestep.value * tr;
+    if (s.contactModel.normal != NormalModel::HertzMindlin && smallestRadius > 0) {
+      // Linear models: also resolve the linear contact, t_c = pi sqrt(m*/k).
+      double k = s.contactModel.normalStiffness;
+      for (const auto& in : s.interactions) k = std::max(k, in.normalStiffness);
+      double tcl = s.contactModel.collisionTime;
+      if (k > 0) tcl = kPi * std::sqrt(0.5 * smallestMass / k);
+      d.timestep = std::min(d.timestep, s.timestep.value * tcl);
+    }
+  } else {
+    d.timestep = s.timestep.value;
+    if (d.timestep > 0.3 * tr)
+      d.warnings.push_back(fmt::format("time step {:.3g} s is above 0.3 of the Rayleigh time step ({:.3g} s)",
+                                       d.timestep, tr));
+  }
+  if (!s.timestep.automatic && s.contactModel.normal == NormalModel::HertzMindlin && d.collisionTime > 0 &&
+      d.timestep > d.collisionTime / 20)
+    d.warnings.push_back(fmt::format(
+        "time step {:.3g} s is above 1/20 of the Hertz collision time {:.3g} s at {:.3g} m/s", d.timestep,
+        d.collisionTime, d.expectedSpeed));
+  for (const auto& in : s.inserts) {
+    const Material& m = s.materials[s.templates[in.particleTemplate].material];
+    const double meanMass = m.density * s.templates[in.particleTemplate].diameter.meanVolume();
+    switch (in.mode) {
+      case InsertSpec::Mode::Count:
+        d.plannedParticles += in.count;
+        d.plannedMass += in.count * meanMass;
+        break;
+      case InsertSpec::Mode::Explicit:
+        d.plannedParticles += static_cast<long long>(in.positions.size());
+        d.plannedMass += static_cast<double>(in.positions.size()) * meanMass;
+        break;
+      case InsertSpec::Mode::Mass:
+        d.plannedParticles += static_cast<long long>(std::ceil(in.mass / meanMass));
+        d.plannedMass += in.mass;
+        break;
+      case InsertSpec::Mode::Rate: break;
+    }
+  }
+  return d;
+}
+
+void Simulation::setup() {
+  if (setupDone_) return;
+  derived_ = derive(scenario_);
+  dt_ = derived_.timestep;
+  materialCount_ = static_cast<int>(scenario_.materials.size());
+  pairs_.assign(static_cast<std::size_t>(materialCount_) * materialCount_, PairParams{});
+  for (int a = 0; a < materialCount_; ++a)
+    for (int b = 0; b < materialCount_; ++b)
+      if (const Interaction* in = scenario_.interaction(a, b))
+        pairs_[a * materialCount_ + b] =
+            derivePairParams(scenario_.materials[a], scenario_.materials[b], *in, scenario_.contactModel);
+  for (int w = 0; w < static_cast<int>(scenario_.walls.size()); ++w)
+    for (const auto& s : scenario_.walls[w].surfaces) surfaces_.push_back({s, w, scenario_.walls[w].material});
+
+  // Interaction range and domain.
+  double dmax = 0;
+  for (const auto& t : scenario_.templates) dmax = std::max(dmax, t.diameter.maxDiameter());
+  skin_ = scenario_.skinFraction * dmax;
+  if (scenario_.domain) {
+    domainLo_ = scenario_.domain->min;
+    domainHi_ = scenario_.domain->max;
+  } else {
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const auto& w : scenario_.walls) { expand(lo, hi, w.boundsMin); expand(lo, hi, w.boundsMax); }
+    for (const auto& in : scenario_.inserts) {
+      if (in.region) { expand(lo, hi, in.region->min); expand(lo, hi, in.region->max); }
+      for (const auto& p : in.positions) expand(lo, hi, p);
+    }
+    const Vec3 margin{2 * dmax, 2 * dmax, 2 * dmax};
+    domainLo_ = lo - margin;
+    domainHi_ = hi + margin;
+  }
+  grid_ = CellGrid(domainLo_, domainHi_, dmax + skin_);
+  forceKernel_ = selectForceKernel(scenario_.contactModel);
+
+  inserter_ = std::make_unique<Inserter>(*this);
+  inserter_->insertDue(0.0);
+  rebuild();
+  computeForces();
+  setupDone_ = true;
+}
+
+void Simulation::rebuild() {
+  ParticleStore& P = particles_;
+  const std::size_t n = P.size();
+  // Drop particles that left the domain (counted, reported in results).
+  std::vector<std::uint32_t> kept;
+  kept.reserve(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Vec3& x = P.position[i];
+    if (x.x < domainLo_.x || x.y < domainLo_.y || x.z < domainLo_.z || x.x > domainHi_.x ||
+        x.y > domainHi_.y || x.z > domainHi_.z)
+      ++removed_;
+    else
+      kept.push_back(i);
+  }
+  std::vector<std::uint32_t> cells(kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) cells[k] = grid_.cellOf(P.position[kept[k]]);
+  std::vector<std::uint32_t> sortOrder;
+  grid_.sortByCell(cells, sortOrder, cellStart_);
+  std::vector<std::uint32_t> order(kept.size());
+  cellOfParticle_.resize(kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    order[k] = kept[sortOrder[k]];
+    cellOfParticle_[k] = cells[sortOrder[k]];
+  }
+  std::vector<std::uint32_t> oldToNew(n, kGone);
+  for (std::uint32_t k = 0; k < order.size(); ++k) oldToNew[order[k]] = k;
+
+  // Detach contact histories, reorder the particles, rebuild, re-attach.
+  const std::vector<HistoryRecord> saved = collectHistory(neighbors_);
+  struct WallRecord {
+    std::uint32_t particle, surface;
+    ContactHistory h;
+  };
+  std::vector<WallRecord> savedWall;
+  for (std::uint32_t i = 0; i + 1 < wallContacts_.start.size(); ++i)
+    for (std::uint32_t k = wallContacts_.start[i]; k < wallContacts_.start[i + 1]; ++k)
+      if (!wallContacts_.history[k].empty() && oldToNew[i] != kGone)
+        savedWall.push_back({oldToNew[i], wallContacts_.surface[k], wallContacts_.history[k]});
+  P.permute(order);
+  const std::uint32_t m = static_cast<std::uint32_t>(P.size());
+  buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, skin_, neighbors_);
+  restoreHistory(saved, oldToNew, neighbors_);
+
+  // Wall candidates: surfaces within r + skin.
+  WallContactList& W = wallContacts_;
+  std::vector<std::uint32_t> count(m + 1, 0);
+  const std::uint32_t ns = static_cast<std::uint32_t>(surfaces_.size());
+#pragma omp parallel for schedule(static)
+  for (std::uint32_t i = 0; i < m; ++i) {
+    std::uint32_t c = 0;
+    SurfaceHit hit;
+    for (std::uint32_t s = 0; s < ns; ++s)
+      if (closestPoint(surfaces_[s].surface, P.position[i], P.radius[i] + skin_, hit)) ++c;
+    count[i + 1] = c;
+  }
+  W.start.assign(m + 1, 0);
+  for (std::uint32_t i = 0; i < m; ++i) W.start[i + 1] = W.start[i] + count[i + 1];
+  W.surface.resize(W.start[m]);
+#pragma omp parallel for schedule(static)
+  for (std::uint32_t i = 0; i < m; ++i) {
+    std::uint32_t k = W.start[i];
+    SurfaceHit hit;
+    for (std::uint32_t s = 0; s < ns; ++s)
+      if (closestPoint(surfaces_[s].surface, P.position[i], P.radius[i] + skin_, hit)) W.surface[k++] = s;
+  }
+  W.history.assign(W.surface.size(), ContactHistory{});
+  W.force.assign(W.surface.size(), Vec3{});
+  for (const auto& r : savedWall)
+    for (std::uint32_t k = W.start[r.particle]; k < W.start[r.particle + 1]; ++k)
+      if (W.surface[k] == r.surface) W.history[k] = r.h;
+
+  positionAtBuild_ = P.position;
+  pairContactsOf_.assign(m, 0);
+  wallContactsOf_.assign(m, 0);
+  needRebuild_ = false;
+  ++rebuilds_;
+}
+
+void Simulation::firstHalf() {
+  ParticleStore& P = particles_;
+  const long long n = static_cast<long long>(P.size());
+  const double h = 0.5 * dt_;
+  const double half2 = 0.25 * skin_ * skin_;
+  long long firstBad = std::numeric_limits<long long>::max();
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(min : firstBad) reduction(|| : moved)
+  for (long long i = 0; i < n; ++i) {
+    Vec3& v = P.velocity[i];
+    v += P.force[i] * (h * P.invMass[i]);
+    P.omega[i] += P.torque[i] * (h * P.invInertia[i]);
+    const Vec3 dx = v * dt_;
+    P.position[i] += dx;
+    const double r = P.radius[i];
+    if (!(norm2(dx) < r * r)) firstBad = std::min(firstBad, i);  // also catches NaN
+    if (norm2(P.position[i] - positionAtBuild_[i]) > half2) moved = true;
+  }
+  if (firstBad != std::numeric_limits<long long>::max()) {
+    blowUpIndex_ = firstBad;
+    checkBlowUp();
+  }
+  if (moved) needRebuild_ = true;
+}
+
+void Simulation::checkBlowUp() {
+  const ParticleStore& P = particles_;
+  const std::size_t i = static_cast<std::size_t>(blowUpIndex_);
+  const Vec3 dx = P.velocity[i] * dt_;
+  const bool nan = !isFinite(P.position[i]) || !isFinite(P.velocity[i]);
+  throw RunError(fmt::format(
+      "blow-up at step {} (t = {:.6g} s): particle id {} {}. Likely cause: {}. Time step {:.3g} s, Rayleigh "
+      "step {:.3g} s.",
+      steps_ + 1, time_ + dt_, P.id[i],
+      nan ? std::string("has a non-finite position or velocity")
+          : fmt::format("moved {:.3g} m in one step, more than its radius {:.3g} m (speed {:.3g} m/s)", norm(dx),
+                        P.radius[i], norm(P.velocity[i])),
+      "a time step too large for the contact stiffness, or particles inserted overlapping deeply",
+      dt_, derived_.rayleighTime));
+}
+
+void Simulation::secondHalf() {
+  ParticleStore& P = particles_;
+  const std::size_t n = P.size();
+  const double h = 0.5 * dt_;
+  kinetic_ = blockedSum(n, [&](std::size_t i) {
+    Vec3& v = P.velocity[i];
+    v += P.force[i] * (h * P.invMass[i]);
+    Vec3& w = P.omega[i];
+    w += P.torque[i] * (h * P.invInertia[i]);
+    return 0.5 * P.mass[i] * norm2(v) + 0.5 * norm2(w) / P.invInertia[i];
+  });
+}
+
+void Simulation::computeForces() { forceKernel_(*this); }
+
+void Simulation::step() {
+  if (!setupDone_) setup();
+  firstHalf();
+  if (inserter_->insertDue(time_ + dt_)) needRebuild_ = true;
+  if (needRebuild_) rebuild();
+  computeForces();
+  secondHalf();
+  time_ += dt_;
+  ++steps_;
+}
+
+std::size_t Simulation::particleContacts() const {
+  std::size_t c = 0;
+  for (auto v : pairContactsOf_) c += v;
+  return c;
+}
+
+std::size_t Simulation::wallContacts() const {
+  std::size_t c = 0;
+  for (auto v : wallContactsOf_) c += v;
+  return c;
+}
+
+Energies Simulation::energies() const {
+  const ParticleStore& P = particles_;
+  Energies e;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    e.translational += 0.5 * P.mass[i] * norm2(P.velocity[i]);
+    e.rotational += 0.5 * norm2(P.omega[i]) / P.invInertia[i];
+    e.potential -= P.mass[i] * dot(scenario_.gravity, P.position[i]);
+  }
+  return e;
+}
+
+Vec3 Simulation::wallForce(int w) const {
+  Vec3 f;
+  for (std::size_t k = 0; k < wallContacts_.surface.size(); ++k)
+    if (surfaces_[wallContacts_.surface[k]].wall == w) f -= wallContacts_.force[k];
+  return f;
+}
+
+long long Simulation::indexOf(std::int64_t id) const {
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.id[i] == id) return static_cast<long long>(i);
+  return -1;
+}
+
+const ContactHistory* Simulation::pairHistory(std::int64_t a, std::int64_t b) const {
+  const long long ia = indexOf(a), ib = indexOf(b);
+  if (ia < 0 || ib < 0) return nullptr;
+  const auto lo = static_cast<std::uint32_t>(std::min(ia, ib)), hi = static_cast<std::uint32_t>(std::max(ia, ib));
+  for (std::uint32_t p = neighbors_.start[lo]; p < neighbors_.start[lo + 1]; ++p)
+    if (neighbors_.partner[p] == hi) return &neighbors_.history[p];
+  return nullptr;
+}
+
+}  // namespace grist

@@ -1,0 +1,147 @@
+// The Simulation owns the state of one run and advances it by the step loop
+// of DESIGN.md: kick-drift, neighbour rebuild when needed, contact forces per
+// pair, gather per particle with wall contacts and gravity, kick.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "grist/contact/contact_model.hpp"
+#include "grist/geometry/surface.hpp"
+#include "grist/neighbor/cell_grid.hpp"
+#include "grist/neighbor/neighbor_list.hpp"
+#include "grist/particles/particle_store.hpp"
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/force_loops.hpp"
+
+namespace grist {
+
+class Inserter;
+class OutputWriter;
+
+/// One wall surface in the flat list the contact loop walks.
+struct SurfaceRef {
+  Surface surface;
+  int wall = -1;
+  int material = -1;
+};
+
+/// Candidate (particle, surface) contacts, CSR by particle, rebuilt with the neighbour list.
+struct WallContactList {
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> surface;
+  std::vector<ContactHistory> history;
+  std::vector<Vec3> force;  ///< on the particle, this step
+};
+
+struct RunOptions {
+  std::string outputDirectory;  ///< overrides output.directory when not empty
+  int threads = 0;              ///< 0 = OpenMP default
+  bool progress = true;
+  bool writeOutput = true;
+};
+
+struct Energies {
+  double translational = 0, rotational = 0, potential = 0;
+  double kinetic() const { return translational + rotational; }
+};
+
+/// Derived numbers `grist check` prints and the run uses.
+struct DerivedNumbers {
+  double rayleighTime = 0;   ///< s, smallest particle
+  double timestep = 0;       ///< s, used
+  double collisionTime = 0;  ///< s, Hertz, two smallest particles at the highest expected speed
+  double expectedSpeed = 0;  ///< m/s, used for the collision time
+  long long plannedParticles = 0;  ///< count known before the run (-1 contributions from mass/rate ignored)
+  double plannedMass = 0;          ///< kg of the count/explicit insertions (mass targets added as given)
+  std::vector<std::string> warnings;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(Scenario scenario, RunOptions options = {});
+  ~Simulation();
+
+  /// Derive parameters, insert the initial particles and compute initial forces.
+  void setup();
+  /// Run every stage, then measurements and results. Returns the output folder.
+  std::string run();
+  /// One time step.
+  void step();
+
+  const Scenario& scenario() const { return scenario_; }
+  const DerivedNumbers& derived() const { return derived_; }
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  long long steps() const { return steps_; }
+  long long rebuilds() const { return rebuilds_; }
+  std::size_t pairCandidates() const { return neighbors_.pairs(); }
+  /// Particle-particle contacts with overlap (each counted once).
+  std::size_t particleContacts() const;
+  std::size_t wallContacts() const;
+  Energies energies() const;
+  double kineticEnergy() const { return kinetic_; }
+  /// Total force the particles exert on wall w (N).
+  Vec3 wallForce(int w) const;
+  long long removedParticles() const { return removed_; }
+  /// Index of the particle with this id, or -1.
+  long long indexOf(std::int64_t id) const;
+  const Vec3& domainMin() const { return domainLo_; }
+  const Vec3& domainMax() const { return domainHi_; }
+  const std::vector<SurfaceRef>& surfaces() const { return surfaces_; }
+  const PairParams& pairParams(int a, int b) const { return pairs_[a * materialCount_ + b]; }
+  /// The contact history of the pair (ids a, b) from a's side, or nullptr.
+  const ContactHistory* pairHistory(std::int64_t a, std::int64_t b) const;
+
+  /// results.json of the last run(), as text.
+  const std::string& lastResults() const { return lastResults_; }
+
+  /// Compute the derived numbers only (no particles): for `grist check`.
+  static DerivedNumbers derive(const Scenario& s);
+
+ private:
+  friend class Inserter;
+  friend struct ForceLoops;
+  void rebuild();
+  void computeForces();
+  void firstHalf();
+  void secondHalf();
+  void checkBlowUp();
+
+  Scenario scenario_;
+  RunOptions options_;
+  DerivedNumbers derived_;
+  ParticleStore particles_;
+  std::vector<PairParams> pairs_;
+  int materialCount_ = 0;
+  std::vector<SurfaceRef> surfaces_;
+  CellGrid grid_;
+  std::vector<std::uint32_t> cellStart_, cellOfParticle_;
+  NeighborList neighbors_;
+  WallContactList wallContacts_;
+  std::vector<Vec3> positionAtBuild_;
+  std::vector<std::uint32_t> pairContactsOf_, wallContactsOf_;
+  std::unique_ptr<Inserter> inserter_;
+  void (*forceKernel_)(Simulation&) = nullptr;
+
+  Vec3 domainLo_, domainHi_;
+  double skin_ = 0;
+  double dt_ = 0;
+  double time_ = 0;
+  double kinetic_ = 0;
+  long long steps_ = 0;
+  long long rebuilds_ = 0;
+  long long removed_ = 0;
+  bool needRebuild_ = true;
+  std::int64_t nextId_ = 0;
+  long long blowUpIndex_ = -1;
+  bool blowUpNaN_ = false;
+  bool setupDone_ = false;
+  std::string lastResults_;
+};
+
+}  // namespace grist
