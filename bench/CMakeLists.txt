@@ -1,0 +1,4 @@
+# Benchmarks (not tests): see docs/performance.md for how to run them.
+add_executable(grist_settle_bench settle_bench.cpp)
+target_link_libraries(grist_settle_bench PRIVATE grist_lib grist_warnings)
+target_compile_options(grist_settle_bench PRIVATE ${GRIST_OPT_FLAGS})

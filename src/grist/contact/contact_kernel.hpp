@@ -59,11 +59,13 @@ inline ContactResult evaluateContact(const ContactGeometry& g, const PairParams&
   double fn = 0;
   double kn = 0;        // current normal (tangent) stiffness, for EPSD's k_r and the tangential spring
   double dampKind = 0;  // damping parameter used again by the tangential slot
+  double sqrtKnM = 0;   // sqrt(S_n m*), Hertz only
   if constexpr (N == NormalModel::HertzMindlin) {
     // seed 002 eq. (1), (6): F = 4/3 E* sqrt(R*) d^3/2 + 2 sqrt(5/6) beta sqrt(S_n m*) d'
     const double sqrtRd = std::sqrt(g.radius * d);
     kn = 2.0 * p.youngsStar * sqrtRd;
-    fn = (2.0 / 3.0) * kn * d + kTwoSqrtFiveSixths * p.beta * std::sqrt(kn * g.mass) * g.overlapRate;
+    sqrtKnM = p.sqrtTwoYoungsStar * std::sqrt(sqrtRd * g.mass);  // sqrt(S_n m*) with one root
+    fn = (2.0 / 3.0) * kn * d + kTwoSqrtFiveSixths * p.beta * sqrtKnM * g.overlapRate;
     dampKind = p.beta;
   } else if constexpr (N == NormalModel::LinearSpringDashpot) {
     // seed 001 eq. (11): F = k d + 2 zeta sqrt(k m*) d'
@@ -84,6 +86,9 @@ inline ContactResult evaluateContact(const ContactGeometry& g, const PairParams&
       const double unload = k2 * (d - d0);
       fn = std::min(k1 * d, unload);
       kn = fn == unload ? k2 : k1;
+      // Below d0 the bodies have separated: the law never pulls, whatever the
+      // damping mapping (it has no dashpot for `tsuji` to set).
+      fn = std::max(fn, 0.0);
     }
   }
   if (p.clipAttraction && fn < 0) fn = 0;
@@ -97,8 +102,11 @@ inline ContactResult evaluateContact(const ContactGeometry& g, const PairParams&
     } else {
       kt = p.tangentialRatio * kn;
     }
-    if constexpr (N == NormalModel::HertzMindlin) {
-      gammaT = kTwoSqrtFiveSixths * dampKind * std::sqrt(kt * g.mass);  // seed 002 eq. (2)
+    if constexpr (N == NormalModel::HertzMindlin && T == TangentialModel::Mindlin) {
+      // seed 002 eq. (2); sqrt(S_t m*) = sqrt(S_n m*) sqrt(8 G* / 2 E*)
+      gammaT = kTwoSqrtFiveSixths * dampKind * sqrtKnM * p.sqrtMindlinRatio;
+    } else if constexpr (N == NormalModel::HertzMindlin) {
+      gammaT = kTwoSqrtFiveSixths * dampKind * std::sqrt(kt * g.mass);
     } else if constexpr (N == NormalModel::LinearSpringDashpot) {
       gammaT = 2.0 * dampKind * std::sqrt(kt * g.mass);
     } else {

@@ -57,6 +57,8 @@ PairParams derivePairParams(const Material& a, const Material& b, const Interact
     p.clipAttraction = true;
   }
   p.hystereticRatio = 1.0 / (e * e);
+  p.sqrtTwoYoungsStar = std::sqrt(2.0 * p.youngsStar);
+  p.sqrtMindlinRatio = std::sqrt(8.0 * p.shearStar / (2.0 * p.youngsStar));
   return p;
 }
 

@@ -49,6 +49,8 @@ struct PairParams {
   double collisionTime = 0;    ///< s
   double tangentialRatio = 2.0 / 7.0;
   bool clipAttraction = true;  ///< normal force never pulls
+  double sqrtTwoYoungsStar = 0;  ///< sqrt(2 E*), saves a root per contact
+  double sqrtMindlinRatio = 0;   ///< sqrt(8 G* / (2 E*)) = sqrt(S_t / S_n)
 };
 
 /// Derive the pair parameters for materials a, b under `model`.

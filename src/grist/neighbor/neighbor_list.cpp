@@ -1,7 +1,10 @@
+#include "grist/core/parallel.hpp"
 #include "grist/neighbor/neighbor_list.hpp"
 
 #include <algorithm>
 #include <limits>
+
+#include <omp.h>
 
 namespace grist {
 
@@ -51,21 +54,29 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
     });
   };
 
-#pragma omp parallel for schedule(static)
-  for (std::uint32_t i = 0; i < n; ++i) {
-    std::uint32_t k = 0;
-    scan(i, [&](std::uint32_t) { ++k; });
-    count[i + 1] = k;
-  }
+  // One pass: each thread scans a contiguous block of particles into its own
+  // buffer; blocks are concatenated in particle order, so the list is the
+  // same for any thread count.
   list.start.assign(n + 1, 0);
+  std::vector<std::vector<std::uint32_t>> chunks;
+#pragma omp parallel if (worthThreads(n))
+  {
+#pragma omp single
+    chunks.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<std::uint32_t>& mine = chunks[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.reserve(static_cast<std::size_t>(8) * n / chunks.size() + 16);
+#pragma omp for schedule(static)
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::size_t before = mine.size();
+      scan(i, [&](std::uint32_t j) { mine.push_back(j); });
+      count[i + 1] = static_cast<std::uint32_t>(mine.size() - before);
+    }
+  }
   for (std::uint32_t i = 0; i < n; ++i) list.start[i + 1] = list.start[i] + count[i + 1];
   const std::size_t np = list.start[n];
-  list.partner.resize(np);
-#pragma omp parallel for schedule(static)
-  for (std::uint32_t i = 0; i < n; ++i) {
-    std::uint32_t k = list.start[i];
-    scan(i, [&](std::uint32_t j) { list.partner[k++] = j; });
-  }
+  list.partner.clear();
+  list.partner.reserve(np);
+  for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
   // Reverse index, in increasing pair order for each j.
   list.reverseStart.assign(n + 1, 0);
   for (std::uint32_t j : list.partner) ++list.reverseStart[j + 1];
@@ -75,7 +86,8 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   for (std::uint32_t p = 0; p < np; ++p) list.reversePair[fill[list.partner[p]]++] = p;
 
   list.history.assign(np, ContactHistory{});
-  list.output.assign(np, PairOutput{});
+  list.output.resize(np);
+  list.touching.assign(np, 0);
 }
 
 std::vector<HistoryRecord> collectHistory(const NeighborList& list) {
@@ -108,7 +120,7 @@ void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<s
   std::vector<std::uint32_t> fill(bstart.begin(), bstart.end() - 1);
   std::vector<const HistoryRecord*> bucket(rekeyed.size());
   for (const auto& r : rekeyed) bucket[fill[r.i]++] = &r;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(n))
   for (std::uint32_t i = 0; i < n; ++i) {
     for (std::uint32_t k = bstart[i]; k < bstart[i + 1]; ++k) {
       const HistoryRecord* r = bucket[k];

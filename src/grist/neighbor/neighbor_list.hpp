@@ -24,7 +24,8 @@ struct NeighborList {
   std::vector<std::uint32_t> partner;  ///< j of each pair
   std::vector<std::uint32_t> reverseStart, reversePair;  ///< pairs in which a particle is j
   std::vector<ContactHistory> history;
-  std::vector<PairOutput> output;
+  std::vector<PairOutput> output;  ///< valid where touching[p]
+  std::vector<std::uint8_t> touching;
 
   std::size_t pairs() const { return partner.size(); }
 };

@@ -13,7 +13,8 @@ std::size_t ParticleStore::add(std::int64_t pid, int templ, int mat, double r, d
   radius.push_back(r);
   mass.push_back(m);
   invMass.push_back(1.0 / m);
-  invInertia.push_back(1.0 / (0.4 * m * r * r));  // solid sphere I = 2/5 m r^2
+  inertia.push_back(0.4 * m * r * r);  // solid sphere I = 2/5 m r^2
+  invInertia.push_back(1.0 / inertia.back());
   position.push_back(x);
   velocity.push_back(v);
   omega.push_back(w);
@@ -46,6 +47,7 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     applyOrder(radius, order, s);
     applyOrder(mass, order, s);
     applyOrder(invMass, order, s);
+    applyOrder(inertia, order, s);
     applyOrder(invInertia, order, s);
   }
   std::vector<Vec3> s;

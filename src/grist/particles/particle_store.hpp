@@ -13,7 +13,7 @@ struct ParticleStore {
   std::vector<std::int64_t> id;
   std::vector<int> templateId;
   std::vector<int> material;
-  std::vector<double> radius, mass, invMass, invInertia;
+  std::vector<double> radius, mass, invMass, inertia, invInertia;
   std::vector<Vec3> position, velocity, omega, force, torque;
 
   std::size_t size() const { return id.size(); }
@@ -22,7 +22,6 @@ struct ParticleStore {
                   const Vec3& v, const Vec3& w);
   /// Reorder so that new index k holds old element order[k] (order may drop elements).
   void permute(const std::vector<std::uint32_t>& order);
-  double inertia(std::size_t i) const { return 1.0 / invInertia[i]; }
 };
 
 }  // namespace grist

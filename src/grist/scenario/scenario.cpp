@@ -125,9 +125,21 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
   in.velocity = r.vec3("velocity", {});
   in.angularVelocity = r.vec3("angular_velocity", {});
   in.start = r.nonNegative("start", 0);
-  in.maxAttempts = static_cast<int>(r.integer("max_attempts", 1000));
-  if (in.maxAttempts < 1) r.failKey("max_attempts", "a positive whole number", fmt::format("{}", in.maxAttempts));
-  const std::string mode = r.exactlyOne({"count", "mass", "at", "rate"});
+  const long long attempts = r.integer("max_attempts", 1000);
+  if (attempts < 1 || attempts > 1'000'000'000)
+    r.failKey("max_attempts", "a whole number from 1 to 1000000000", fmt::format("{}", attempts));
+  in.maxAttempts = static_cast<int>(attempts);
+  // A rate insertion may carry a 'count' cap; otherwise exactly one mode.
+  std::string mode;
+  if (r.has("rate")) {
+    for (const char* other : {"at", "mass"})
+      if (r.has(other))
+        r.failKey(other, "a rate insertion (capped by 'count' or 'total_mass')",
+                  fmt::format("'{}' together with 'rate'", other));
+    mode = "rate";
+  } else {
+    mode = r.exactlyOne({"count", "mass", "at", "rate"});
+  }
   if (mode == "at") {
     in.mode = InsertSpec::Mode::Explicit;
     const YamlReader at = r.child("at");
@@ -172,7 +184,20 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
     } else if (mode == "mass") {
       in.mode = InsertSpec::Mode::Mass;
       in.mass = r.positive("mass");
-    } else {
+    }
+    if (mode == "count" || mode == "mass") {
+      // Refuse now what random placement cannot do, so `grist check` says so.
+      const ParticleTemplate& t = s.templates[static_cast<std::size_t>(in.particleTemplate)];
+      const double solid = mode == "count" ? static_cast<double>(in.count) * t.diameter.meanVolume()
+                                           : in.mass / s.materials[static_cast<std::size_t>(t.material)].density;
+      const double fill = solid / in.region->volume();
+      if (fill > kMaxRandomFill)
+        r.failKey(mode, fmt::format("at most what random placement can fit in the region (solid fraction <= {})",
+                                    kMaxRandomFill),
+                  fmt::format("solid fraction {:.3f} ({:.4g} m3 of particles in {:.4g} m3)", fill, solid,
+                              in.region->volume()),
+                  "enlarge the region, insert fewer particles, or insert by rate");
+    } else if (mode == "rate") {
       in.mode = InsertSpec::Mode::Rate;
       const YamlReader rate = r.child("rate");
       rate.requireMap("a rate: {particles_per_second: N} or {kg_per_second: M}");
@@ -183,7 +208,13 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
       in.stop = r.nonNegative("stop", 0);
       if (in.stop != 0 && in.stop <= in.start)
         r.failKey("stop", fmt::format("a stop time after start ({} s)", in.start), fmt::format("{}", in.stop));
-      if (auto c = r.optionalChild("count")) in.count = c->asInteger();
+      if (auto c = r.optionalChild("count")) {
+        in.count = c->asInteger();
+        if (in.count < 1) c->fail("a positive whole number of particles", fmt::format("{}", in.count));
+        if (in.count > kMaxParticles)
+          c->fail(fmt::format("at most {} particles (the limit of one run)", kMaxParticles),
+                  fmt::format("{}", in.count));
+      }
       in.mass = r.nonNegative("total_mass", 0);
     }
   }

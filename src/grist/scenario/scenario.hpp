@@ -29,6 +29,11 @@ struct ParticleTemplate {
   SizeDistribution diameter = SizeDistribution::fixed(1e-3);
 };
 
+/// Random sequential addition jams near a solid fraction of 0.38 (Widom 1966;
+/// Cooper 1988): a count or mass insertion asking a region for more solid
+/// than this is refused when the scenario is read.
+inline constexpr double kMaxRandomFill = 0.35;
+
 struct InsertSpec {
   enum class Mode { Count, Mass, Explicit, Rate };
   Mode mode = Mode::Count;

@@ -52,11 +52,34 @@ YamlReader YamlReader::fromFile(const std::string& path) {
   return fromString(ss.str(), path);
 }
 
+namespace {
+// yaml-cpp keeps every entry of a mapping that repeats a key, and lookups see
+// only the first: a repeated key would be silently ignored, so refuse it.
+void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) rejectDuplicateKeys(n[i], file, fmt::format("{}[{}]", path, i));
+  } else if (n.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      const int line = it->first.Mark().line + 1;
+      for (const auto& [key, first] : seen)
+        if (key == k)
+          throw Error(SourceLocation{file, line, joinPath(path, k)}, "each key once in a mapping",
+                      fmt::format("'{}' again (first on line {})", k, first));
+      seen.emplace_back(k, line);
+      rejectDuplicateKeys(it->second, file, joinPath(path, k));
+    }
+  }
+}
+}  // namespace
+
 YamlReader YamlReader::fromString(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap())
       throw Error(SourceLocation{file, 1, "(top level)"}, "a YAML mapping of sections", describe(root));
+    rejectDuplicateKeys(root, file, "");
     return YamlReader(root, file, "");
   } catch (const YAML::Exception& e) {
     throw Error(SourceLocation{file, e.mark.line + 1, "(syntax)"}, "valid YAML", e.msg);
@@ -103,9 +126,25 @@ YamlReader YamlReader::child(const std::string& key) const {
   requireMap("a mapping");
   used_->insert(key);
   const YAML::Node c = node_[key];
-  if (!c.IsDefined() || c.IsNull())
-    throw Error(SourceLocation{file_, line(), joinPath(path_, key)}, "this required key", "it missing");
-  return YamlReader(c, file_, joinPath(path_, key));
+  if (!c.IsDefined() || c.IsNull()) {
+    // A misspelt required key is reported as the typo it is, where it stands.
+    // Only a near miss counts (one edit, two for long keys), so a sibling such
+    // as 'max' is not taken for a missing 'min'.
+    const std::size_t maxEdits = std::max<std::size_t>(1, key.size() / 5);
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (k != key && !used_->count(k) && editDistance(k, key) <= maxEdits)
+        throw Error(SourceLocation{file_, it->first.Mark().line + 1, joinPath(path_, k)},
+                    fmt::format("the required key '{}'", key), fmt::format("unknown key '{}'", k),
+                    fmt::format("did you mean '{}'?", key));
+    }
+    // Present but empty: at its own line; absent: at the mapping's.
+    throw Error(SourceLocation{file_, c.IsDefined() ? locationOf(key).line : location().line, joinPath(path_, key)},
+                fmt::format("the required key '{}'", key), c.IsDefined() ? "it empty" : "it missing");
+  }
+  YamlReader out(c, file_, joinPath(path_, key));
+  out.keyLine_ = locationOf(key).line;
+  return out;
 }
 
 std::optional<YamlReader> YamlReader::optionalChild(const std::string& key) const {

@@ -28,7 +28,9 @@ class YamlReader {
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
   int line() const;
-  SourceLocation location() const { return {file_, line(), path_}; }
+  /// Where this node is reported: its key's line for a mapping or list (in
+  /// block style the node itself starts on the line below its key).
+  SourceLocation location() const { return {file_, !isScalar() && keyLine_ > 0 ? keyLine_ : line(), path_}; }
   SourceLocation locationOf(const std::string& key) const;
   const YAML::Node& node() const { return node_; }
 
@@ -90,6 +92,7 @@ class YamlReader {
   std::string file_;
   std::string path_;
   std::shared_ptr<std::set<std::string>> used_;
+  int keyLine_ = 0;  ///< 1-based line of the key this node is the value of (0: none)
 };
 
 /// Edit distance, for did-you-mean suggestions.

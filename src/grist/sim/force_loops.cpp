@@ -3,6 +3,7 @@
 // contact into its own output slot; (2) each particle gathers its pair slots
 // (as first member, then as second member through the reverse index, always in
 // the same order), evaluates its wall contacts and adds gravity.
+#include "grist/core/parallel.hpp"
 #include "grist/sim/force_loops.hpp"
 
 #include "grist/contact/contact_kernel.hpp"
@@ -23,10 +24,10 @@ struct ForceLoops {
     const bool minRadius = sim.scenario_.contactModel.rollingRadius == RollingRadius::Minimum;
     const Vec3 g = sim.scenario_.gravity;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
       const Vec3 xi = P.position[i], vi = P.velocity[i], wi = P.omega[i];
-      const double ri = P.radius[i], mi = P.mass[i], Ii = 1.0 / P.invInertia[i];
+      const double ri = P.radius[i], mi = P.mass[i], Ii = P.inertia[i];
       const int mati = P.material[i];
       std::uint32_t touching = 0;
       for (std::uint32_t p = L.start[i]; p < L.start[i + 1]; ++p) {
@@ -38,10 +39,11 @@ struct ForceLoops {
         ContactHistory& h = L.history[p];
         PairOutput& out = L.output[p];
         if (dist2 >= rs * rs) {
+          L.touching[p] = 0;
           if (!h.empty()) h = ContactHistory{};
-          out = PairOutput{};
           continue;
         }
+        L.touching[p] = 1;
         ++touching;
         const double dist = std::sqrt(dist2);
         ContactGeometry cg;
@@ -57,7 +59,7 @@ struct ForceLoops {
         cg.relativeOmega = wi - wj;
         cg.radius = ri * rj / rs;
         cg.rollingRadius = minRadius ? std::min(ri, rj) : cg.radius;
-        const double mj = P.mass[j], Ij = 1.0 / P.invInertia[j];
+        const double mj = P.mass[j], Ij = P.inertia[j];
         cg.mass = mi * mj / (mi + mj);
         const double Iri = Ii + mi * ri * ri, Irj = Ij + mj * rj * rj;
         cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
@@ -72,21 +74,24 @@ struct ForceLoops {
       sim.pairContactsOf_[i] = touching;
     }
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
       Vec3 f = g * P.mass[i];
       Vec3 t;
       for (std::uint32_t p = L.start[i]; p < L.start[i + 1]; ++p) {
+        if (!L.touching[p]) continue;
         f += L.output[p].force;
         t += L.output[p].torqueI;
       }
       for (std::uint32_t k = L.reverseStart[i]; k < L.reverseStart[i + 1]; ++k) {
-        const PairOutput& o = L.output[L.reversePair[k]];
+        const std::uint32_t p = L.reversePair[k];
+        if (!L.touching[p]) continue;
+        const PairOutput& o = L.output[p];
         f -= o.force;
         t += o.torqueJ;
       }
       std::uint32_t touching = 0;
-      const double ri = P.radius[i], mi = P.mass[i], Ii = 1.0 / P.invInertia[i];
+      const double ri = P.radius[i], mi = P.mass[i], Ii = P.inertia[i];
       for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
         const SurfaceRef& s = sim.surfaces_[W.surface[k]];
         ContactHistory& h = W.history[k];

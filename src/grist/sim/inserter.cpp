@@ -10,11 +10,8 @@
 
 namespace grist {
 
-namespace {
-// Random sequential addition jams near a solid fraction of 0.38 (Widom 1966;
-// Cooper 1988). Asking for more than this is refused before any attempt.
-constexpr double kMaxRandomFill = 0.35;
-}
+// kMaxRandomFill (scenario.hpp): the parser refuses over-full regions; the
+// check below repeats it for scenarios built in code.
 
 Inserter::Inserter(Simulation& sim) : sim_(sim) {
   const Scenario& s = sim.scenario();

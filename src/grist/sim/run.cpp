@@ -59,10 +59,12 @@ std::string Simulation::run() {
   if (options_.writeOutput) out = std::make_unique<OutputWriter>(*this, dir);
   const double interval = scenario_.output.interval;
   long long nextFrame = 0;
+  long long lastFrameStep = -1;
   auto maybeOutput = [&]() {
     if (!out || interval <= 0) return;
     if (time_ + 0.5 * dt_ >= static_cast<double>(nextFrame) * interval) {
       out->frame();
+      lastFrameStep = steps_;
       while (static_cast<double>(nextFrame) * interval <= time_ + 0.5 * dt_) ++nextFrame;
     }
   };
@@ -103,10 +105,7 @@ std::string Simulation::run() {
     }
     stagesJson.push_back({{"name", st.name}, {"end_time", time_}, {"ended_by", reason}, {"steps", steps_}});
   }
-  if (out && interval > 0 && out->frames() > 0) {
-    // Always record the final state as the last frame.
-    out->frame();
-  }
+  if (out && interval > 0 && lastFrameStep != steps_) out->frame();  // the final state is always a frame
   const double wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   nlohmann::json results;

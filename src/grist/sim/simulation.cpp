@@ -1,3 +1,4 @@
+#include "grist/core/parallel.hpp"
 #include "grist/sim/simulation.hpp"
 
 #include <fmt/format.h>
@@ -22,7 +23,7 @@ template <class F>
 double blockedSum(std::size_t n, F&& term) {
   const std::size_t nb = (n + kBlock - 1) / kBlock;
   std::vector<double> partial(nb, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
   for (std::size_t b = 0; b < nb; ++b) {
     double s = 0;
     const std::size_t e = std::min(n, (b + 1) * kBlock);
@@ -43,6 +44,7 @@ void expand(Vec3& lo, Vec3& hi, const Vec3& p) {
 Simulation::Simulation(Scenario scenario, RunOptions options)
     : scenario_(std::move(scenario)), options_(std::move(options)) {
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
+  if (options_.parallelThreshold >= 0) parallelThreshold() = static_cast<std::size_t>(options_.parallelThreshold);
 }
 
 Simulation::~Simulation() = default;
@@ -217,7 +219,7 @@ void Simulation::rebuild() {
   WallContactList& W = wallContacts_;
   std::vector<std::uint32_t> count(m + 1, 0);
   const std::uint32_t ns = static_cast<std::uint32_t>(surfaces_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(m))
   for (std::uint32_t i = 0; i < m; ++i) {
     std::uint32_t c = 0;
     SurfaceHit hit;
@@ -228,7 +230,7 @@ void Simulation::rebuild() {
   W.start.assign(m + 1, 0);
   for (std::uint32_t i = 0; i < m; ++i) W.start[i + 1] = W.start[i] + count[i + 1];
   W.surface.resize(W.start[m]);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (worthThreads(m))
   for (std::uint32_t i = 0; i < m; ++i) {
     std::uint32_t k = W.start[i];
     SurfaceHit hit;
@@ -255,7 +257,7 @@ void Simulation::firstHalf() {
   const double half2 = 0.25 * skin_ * skin_;
   long long firstBad = std::numeric_limits<long long>::max();
   bool moved = false;
-#pragma omp parallel for schedule(static) reduction(min : firstBad) reduction(|| : moved)
+#pragma omp parallel for schedule(static) reduction(min : firstBad) reduction(|| : moved) if (worthThreads(static_cast<std::size_t>(n)))
   for (long long i = 0; i < n; ++i) {
     Vec3& v = P.velocity[i];
     v += P.force[i] * (h * P.invMass[i]);
@@ -298,7 +300,7 @@ void Simulation::secondHalf() {
     v += P.force[i] * (h * P.invMass[i]);
     Vec3& w = P.omega[i];
     w += P.torque[i] * (h * P.invInertia[i]);
-    return 0.5 * P.mass[i] * norm2(v) + 0.5 * norm2(w) / P.invInertia[i];
+    return 0.5 * P.mass[i] * norm2(v) + 0.5 * norm2(w) * P.inertia[i];
   });
 }
 
@@ -332,7 +334,7 @@ Energies Simulation::energies() const {
   Energies e;
   for (std::size_t i = 0; i < P.size(); ++i) {
     e.translational += 0.5 * P.mass[i] * norm2(P.velocity[i]);
-    e.rotational += 0.5 * norm2(P.omega[i]) / P.invInertia[i];
+    e.rotational += 0.5 * norm2(P.omega[i]) * P.inertia[i];
     e.potential -= P.mass[i] * dot(scenario_.gravity, P.position[i]);
   }
   return e;

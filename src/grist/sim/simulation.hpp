@@ -41,6 +41,8 @@ struct RunOptions {
   int threads = 0;              ///< 0 = OpenMP default
   bool progress = true;
   bool writeOutput = true;
+  /// Fewest items for which a loop forks threads (grist/core/parallel.hpp); < 0 keeps the default.
+  long long parallelThreshold = -1;
 };
 
 struct Energies {

@@ -1,0 +1,79 @@
+// The "settle" benchmark driver: times the step loop of a scenario after
+// insertion and reports particle-steps/s overall and over the last 3/4 of the
+// steps (bed mostly settled), peak memory and the final state, as JSON.
+// Usage: grist_settle_bench SCENARIO [--steps N] [--threads T]
+#include <fmt/format.h>
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "grist/analysis/bulk_measures.hpp"
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/simulation.hpp"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T]\n", argv[0]);
+    return 2;
+  }
+  long long steps = 20000;
+  int threads = 1;
+  for (int k = 2; k + 1 < argc; k += 2) {
+    if (!std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[k + 1]);
+    if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
+  }
+  try {
+    grist::Scenario s = grist::loadScenario(argv[1]);
+    grist::RunOptions o;
+    o.threads = threads;
+    o.progress = false;
+    o.writeOutput = false;
+    grist::Simulation sim(std::move(s), o);
+    sim.setup();
+    using Clock = std::chrono::steady_clock;
+    const long long split = steps / 4;
+    const auto t0 = Clock::now();
+    for (long long k = 0; k < split; ++k) sim.step();
+    const auto t1 = Clock::now();
+    const long long rebuildsAtSplit = sim.rebuilds();
+    for (long long k = split; k < steps; ++k) sim.step();
+    const auto t2 = Clock::now();
+    const double all = std::chrono::duration<double>(t2 - t0).count();
+    const double late = std::chrono::duration<double>(t2 - t1).count();
+    const auto& P = sim.particles();
+    const double n = static_cast<double>(P.size());
+    double zc = 0, mass = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      zc += P.mass[i] * P.position[i].z;
+      mass += P.mass[i];
+    }
+    nlohmann::json r;
+    r["scenario"] = argv[1];
+    r["threads"] = omp_get_max_threads();
+    r["particles"] = P.size();
+    r["steps"] = steps;
+    r["wall_seconds"] = all;
+    r["particle_steps_per_second"] = n * static_cast<double>(steps) / all;
+    r["particle_steps_per_second_last_3_4"] = n * static_cast<double>(steps - split) / late;
+    r["contacts_per_second"] = static_cast<double>(sim.particleContacts()) * static_cast<double>(steps) / all;
+    r["neighbor_rebuilds"] = sim.rebuilds();
+    r["neighbor_rebuilds_last_3_4"] = sim.rebuilds() - rebuildsAtSplit;
+    r["neighbor_pairs"] = sim.pairCandidates();
+    r["contacts_per_particle"] = 2.0 * static_cast<double>(sim.particleContacts()) / n;
+    r["wall_contacts"] = sim.wallContacts();
+    r["centre_of_mass_height"] = zc / mass;
+    for (const auto& m : sim.scenario().measures)
+      if (m.type == "packing_fraction") r["packing_fraction_" + m.name] = grist::packingFraction(P, *m.region);
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    r["peak_memory_mib"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+    fmt::print("{}\n", r.dump(2));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,91 @@
+// Guards around a run: time-step warnings (0.3 of the Rayleigh step; 1/20 of
+// the Hertz collision time at the highest expected speed) and the blow-up
+// stop that names the step, the particle and the likely cause.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/simulation.hpp"
+
+namespace {
+
+std::string scenario(const std::string& timestep, const std::string& velocity = "[0, 0, -1]") {
+  return R"(
+simulation: {name: guard, seed: 1, gravity: [0, 0, -9.81], timestep: )" +
+         timestep + R"(}
+materials:
+  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
+interactions:
+  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
+particles:
+  bead: {material: glass, shape: sphere, diameter: 2.0e-3}
+walls:
+  floor: {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: glass}
+insert:
+  - {particles: bead, at: [[0, 0, 0.0011]], velocities: [)" +
+         velocity + R"(]}
+stages:
+  - {name: s, duration: 0.05}
+)";
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& word) {
+  for (const auto& s : v)
+    if (s.find(word) != std::string::npos) return true;
+  return false;
+}
+
+// Rayleigh step by hand: pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
+double rayleigh() {
+  const double G = 5.0e6 / 2.6;
+  return 3.14159265358979 * 1e-3 * std::sqrt(2500 / G) / (0.1631 * 0.3 + 0.8766);
+}
+
+}  // namespace
+
+TEST(RunGuards, AutomaticStepIsTheFractionOfRayleigh) {
+  const auto d = grist::Simulation::derive(grist::parseScenario(scenario("{auto: 0.2}"), "a.yaml"));
+  EXPECT_NEAR(d.rayleighTime, rayleigh(), 1e-12 * rayleigh());
+  EXPECT_NEAR(d.timestep, 0.2 * rayleigh(), 1e-12 * rayleigh());
+  EXPECT_TRUE(d.warnings.empty());
+}
+
+TEST(RunGuards, LargeUserStepWarnsAboutRayleigh) {
+  const double dt = 0.5 * rayleigh();
+  const auto d = grist::Simulation::derive(grist::parseScenario(scenario(std::to_string(dt)), "a.yaml"));
+  EXPECT_TRUE(contains(d.warnings, "Rayleigh"));
+}
+
+TEST(RunGuards, SmallUserStepDoesNotWarn) {
+  const double dt = 0.05 * rayleigh();
+  const auto d = grist::Simulation::derive(grist::parseScenario(scenario(std::to_string(dt)), "a.yaml"));
+  EXPECT_FALSE(contains(d.warnings, "Rayleigh"));
+  EXPECT_FALSE(contains(d.warnings, "collision time"));
+}
+
+TEST(RunGuards, FastImpactWarnsAboutCollisionTime) {
+  // At 30 m/s the Hertz contact is much shorter; the same step is too coarse.
+  const double dt = 0.1 * rayleigh();
+  const auto d =
+      grist::Simulation::derive(grist::parseScenario(scenario(std::to_string(dt), "[0, 0, -30]"), "a.yaml"));
+  EXPECT_FALSE(contains(d.warnings, "Rayleigh"));
+  EXPECT_TRUE(contains(d.warnings, "collision time"));
+  EXPECT_LT(d.collisionTime / 20, dt);
+}
+
+TEST(RunGuards, BlowUpStopsWithStepParticleAndCause) {
+  // A step 20x the Rayleigh step: the first contact overshoots.
+  grist::Simulation sim(grist::parseScenario(scenario(std::to_string(20 * rayleigh())), "a.yaml"),
+                        {"", 1, false, false});
+  try {
+    sim.run();
+    FAIL() << "the run should have blown up";
+  } catch (const grist::RunError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("blow-up at step"), std::string::npos) << m;
+    EXPECT_NE(m.find("particle id 0"), std::string::npos) << m;
+    EXPECT_NE(m.find("time step"), std::string::npos) << m;
+  }
+}

@@ -1,0 +1,114 @@
+// Reproducibility: a run is a pure function of its scenario and seed. The
+// force pass writes every pair into its own slot and gathers them in a fixed
+// order, and sums use fixed blocks, so the thread count must not change a
+// single bit; the same seed must repeat the run exactly, another seed not.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <bit>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/simulation.hpp"
+
+using namespace grist;
+
+namespace {
+
+constexpr int kCount = 300;
+constexpr long long kSteps = 2000;
+
+// 300 beads (1.8-2.2 mm) thrown down at 0.3 m/s into a box under gravity,
+// with friction and EPSD rolling resistance: within 2000 steps (0.044 s) the
+// bed hits the floor and compacts, so every particle collides, slides, rolls
+// and the neighbour lists are rebuilt (particles are re-sorted) many times.
+struct State {
+  std::vector<Vec3> x, v, w;
+  std::size_t contacts = 0;
+  long long rebuilds = 0;
+  int threadsUsed = 0;
+};
+
+State runScenario(unsigned seed, int threads) {
+  const std::string yaml =
+      "simulation: {name: det, seed: " + std::to_string(seed) +
+      ", gravity: [0, 0, -9.81], timestep: {auto: 0.2}}\n"
+      "materials:\n"
+      "  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}\n"
+      "  steel: {density: 7800, youngs_modulus: 2.0e11, poisson_ratio: 0.3}\n"
+      "interactions:\n"
+      "  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5, rolling_friction: 0.1}\n"
+      "  - {between: [glass, steel], restitution: 0.5, static_friction: 0.3, rolling_friction: 0.1}\n"
+      "contact_model: {normal: hertz_mindlin, rolling: epsd}\n"
+      "particles:\n"
+      "  bead: {material: glass, shape: sphere, diameter: {distribution: uniform, min: 1.8e-3, max: 2.2e-3}}\n"
+      "walls:\n"
+      "  bin: {type: box, min: [0, 0, 0], max: [0.02, 0.02, 0.03], material: steel}\n"
+      "insert:\n"
+      "  - {particles: bead, count: 300, velocity: [0, 0, -0.3], region: {type: box, min: [0, 0, 0], max: [0.02, "
+      "0.02, 0.018]}}\n"
+      "stages:\n"
+      "  - {name: fall, duration: 1.0}\n";
+  // Threshold 0: fork threads even for this small system, so the 2-thread run
+  // really splits every loop (grist/core/parallel.hpp).
+  Simulation sim(parseScenario(yaml, "det.yaml"), RunOptions{"", threads, false, false, 0});
+  State s;
+  s.threadsUsed = omp_get_max_threads();
+  sim.setup();
+  while (sim.steps() < kSteps) sim.step();
+  const ParticleStore& P = sim.particles();
+  for (int id = 0; id < kCount; ++id) {
+    const long long i = sim.indexOf(id);
+    if (i < 0) continue;  // a lost particle shows up as a size mismatch below
+    s.x.push_back(P.position[i]);
+    s.v.push_back(P.velocity[i]);
+    s.w.push_back(P.omega[i]);
+  }
+  s.contacts = sim.particleContacts() + sim.wallContacts();
+  s.rebuilds = sim.rebuilds();
+  return s;
+}
+
+bool same(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// Number of particles whose position, velocity or angular velocity differ in
+// any bit; prints the first few.
+int differences(const State& a, const State& b) {
+  if (a.x.size() != b.x.size()) return kCount;
+  int diff = 0;
+  for (std::size_t k = 0; k < a.x.size(); ++k) {
+    bool eq = true;
+    for (int c = 0; c < 3; ++c)
+      eq = eq && same(a.x[k][c], b.x[k][c]) && same(a.v[k][c], b.v[k][c]) && same(a.w[k][c], b.w[k][c]);
+    if (!eq && ++diff <= 3)
+      std::printf("id %zu: x %.17g vs %.17g, v %.17g vs %.17g, w %.17g vs %.17g\n", k, a.x[k].x, b.x[k].x,
+                  a.v[k].x, b.v[k].x, a.w[k].x, b.w[k].x);
+  }
+  return diff;
+}
+
+}  // namespace
+
+TEST(Determinism, ThreadCountAndSeed) {
+  const State one = runScenario(7, 1);
+  const State two = runScenario(7, 2);
+  const State again = runScenario(7, 1);
+  const State other = runScenario(8, 1);
+  std::printf("contacts at the end %zu, neighbour rebuilds %lld\n", one.contacts, one.rebuilds);
+
+  // The runs did what makes determinism non-trivial.
+  ASSERT_EQ(one.x.size(), static_cast<std::size_t>(kCount));
+  EXPECT_EQ(one.threadsUsed, 1);
+  EXPECT_EQ(two.threadsUsed, 2);
+  EXPECT_GT(one.contacts, static_cast<std::size_t>(kCount));  // a compacted bed: > 1 contact per particle
+  EXPECT_GT(one.rebuilds, 5);
+
+  // Bit-identical per id: 1 vs 2 threads, and the same seed twice.
+  EXPECT_EQ(differences(one, two), 0) << "1 vs 2 threads";
+  EXPECT_EQ(differences(one, again), 0) << "same seed, second run";
+  // Another seed places the particles elsewhere: nearly all of them differ.
+  EXPECT_GT(differences(one, other), kCount * 9 / 10) << "seed 7 vs seed 8";
+}
