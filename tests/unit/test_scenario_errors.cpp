@@ -177,7 +177,8 @@ TEST(ScenarioErrors, BoxWallMinNotBelowMax) {
 }
 
 TEST(ScenarioErrors, BoxRegionMinNotBelowMax) {
-  const std::string t = mutate("min: [0, 0, 0.0], max: [0.04, 0.04, 0.08]}", "min: [0, 0, 0.0],\n    max: [0.04, 0.04, 0]}");
+  const std::string t =
+      mutate("min: [0, 0, 0.0], max: [0.04, 0.04, 0.08]}", "min: [0, 0, 0.0],\n    max: [0.04, 0.04, 0]}");
   expectError(t, lineOf(t, "max: [0.04, 0.04, 0]}"), "insert[0].region.max", {"min < max"});
 }
 

@@ -13,16 +13,16 @@ namespace grist {
 /// Kinematics of one contact between body i and body j (or a wall).
 struct ContactGeometry {
   Vec3 normal;         ///< unit, from j towards i: the direction j pushes i
-  double overlap;      ///< delta > 0, m
-  double overlapRate;  ///< d delta / dt, > 0 while approaching, m/s
+  double overlap = 0;  ///< delta > 0, m
+  double overlapRate = 0;  ///< d delta / dt, > 0 while approaching, m/s
   Vec3 tangentialVelocity;  ///< of i relative to j at the contact point, m/s
   Vec3 relativeOmega;  ///< omega_i - omega_j, rad/s
-  double radius;       ///< R*, m
-  double rollingRadius;  ///< lever arm of rolling resistance, m
-  double mass;         ///< m*, kg
-  double rollingInertia;  ///< EPSD I_r (Ai et al. 2011 eq. 21), kg m2
-  double spinInertia;  ///< (1/I_i + 1/I_j)^-1, kg m2: limits the constant torque
-  double dt;
+  double radius = 0;   ///< R*, m
+  double rollingRadius = 0;  ///< lever arm of rolling resistance, m
+  double mass = 0;     ///< m*, kg
+  double rollingInertia = 0;  ///< EPSD I_r (Ai et al. 2011 eq. 21), kg m2
+  double spinInertia = 0;  ///< (1/I_i + 1/I_j)^-1, kg m2: limits the constant torque
+  double dt = 0;
 };
 
 struct ContactResult {

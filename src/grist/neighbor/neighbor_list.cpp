@@ -83,11 +83,16 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   for (std::uint32_t i = 0; i < n; ++i) list.reverseStart[i + 1] += list.reverseStart[i];
   list.reversePair.resize(np);
   std::vector<std::uint32_t> fill(list.reverseStart.begin(), list.reverseStart.end() - 1);
-  for (std::uint32_t p = 0; p < np; ++p) list.reversePair[fill[list.partner[p]]++] = p;
+  list.reverseSlot.resize(np);
+  for (std::uint32_t p = 0; p < np; ++p) {
+    const std::uint32_t k = fill[list.partner[p]]++;
+    list.reversePair[k] = p;
+    list.reverseSlot[p] = k;
+  }
 
   list.history.assign(np, ContactHistory{});
-  list.output.resize(np);
-  list.touching.assign(np, 0);
+  list.onFirst.resize(np);
+  list.onSecond.resize(np);
 }
 
 std::vector<HistoryRecord> collectHistory(const NeighborList& list) {

@@ -14,18 +14,20 @@
 
 namespace grist {
 
-/// Force and torques one pair produced this step (on i; j gets -force).
-struct PairOutput {
-  Vec3 force, torqueI, torqueJ;
+/// Force and torque one pair puts on one of its members this step.
+struct ForceTorque {
+  Vec3 force, torque;
 };
 
 struct NeighborList {
   std::vector<std::uint32_t> start;    ///< n+1 offsets
   std::vector<std::uint32_t> partner;  ///< j of each pair
   std::vector<std::uint32_t> reverseStart, reversePair;  ///< pairs in which a particle is j
+  std::vector<std::uint32_t> reverseSlot;  ///< position of pair p in the reverse order
   std::vector<ContactHistory> history;
-  std::vector<PairOutput> output;  ///< valid where touching[p]
-  std::vector<std::uint8_t> touching;
+  /// What pair p puts on i (pair order) and on j (reverse order, slot
+  /// reverseSlot[p]): both sides gather contiguous memory, no indirection.
+  std::vector<ForceTorque> onFirst, onSecond;
 
   std::size_t pairs() const { return partner.size(); }
 };

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "grist/contact/restitution_map.hpp"
 #include "grist/core/constants.hpp"
 #include "grist/scenario/yaml_reader.hpp"
 
@@ -72,6 +73,11 @@ double unitInterval(const YamlReader& r, const std::string& key) {
   const YamlReader c = r.child(key);
   const double v = c.asNumber();
   if (!(v > 0 && v <= 1)) c.fail("a restitution coefficient in (0, 1]", fmt::format("{}", v));
+  // The exact damping map is tabulated down to this value (restitution_map.hpp).
+  if (v < kMinInvertibleRestitution)
+    c.fail(fmt::format("a restitution coefficient of at least {} (the smallest the damping map inverts)",
+                       kMinInvertibleRestitution),
+           fmt::format("{}", v));
   return v;
 }
 
@@ -97,7 +103,8 @@ ContactModelConfig parseContactModel(const YamlReader& r) {
   c.rollingRadius = r.choice("rolling_radius", {"effective", "minimum"}, "effective") == "effective"
                         ? RollingRadius::Effective
                         : RollingRadius::Minimum;
-  c.tangentialStiffnessRatio = r.positive("tangential_stiffness_ratio", 2.0 / 7.0);
+  if (c.tangential == TangentialModel::Linear)
+    c.tangentialStiffnessRatio = r.positive("tangential_stiffness_ratio", 2.0 / 7.0);
   if (c.normal != NormalModel::HertzMindlin) {
     const std::string k = r.exactlyOne({"stiffness", "collision_time"});
     if (k == "stiffness") c.normalStiffness = r.positive("stiffness");
@@ -232,7 +239,7 @@ StageSpec parseStage(const YamlReader& r, std::size_t index) {
     if (u->has("kinetic_energy_below")) st.kineticEnergyBelow = u->positive("kinetic_energy_below");
     st.minTime = u->nonNegative("min_time", 0);
     if (u->has("max_time")) st.maxTime = u->positive("max_time");
-    else u->fail("a bounded stage: 'max_time' (s) with 'kinetic_energy_below'", "no max_time");
+    else u->fail("a bounded stage: 'until' needs 'max_time' (s)", "no max_time");
     u->finish();
   }
   if (st.duration == 0 && st.maxTime == 0)
@@ -365,6 +372,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     }
     if (s.materials.empty()) mats.fail("at least one material", "none");
   }
+  if (auto cm = root.optionalChild("contact_model")) s.contactModel = parseContactModel(*cm);
   {  // interactions
     const YamlReader list = root.child("interactions");
     for (const auto& r : list.items()) {
@@ -389,11 +397,13 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
       in.rollingFriction = r.nonNegative("rolling_friction", 0);
       in.rollingDamping = r.nonNegative("rolling_damping", 0.3);
       in.normalStiffness = r.positive("normal_stiffness", 0.0);
+      if (in.normalStiffness > 0 && s.contactModel.normal == NormalModel::HertzMindlin)
+        r.failKey("normal_stiffness", "no normal_stiffness with normal: hertz_mindlin (it has no linear spring)",
+                  fmt::format("{}", in.normalStiffness));
       r.finish();
       s.interactions.push_back(in);
     }
   }
-  if (auto cm = root.optionalChild("contact_model")) s.contactModel = parseContactModel(*cm);
   {  // particles
     const YamlReader parts = root.child("particles");
     parts.requireMap("particle templates by name");
@@ -438,7 +448,13 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     s.output.interval = 0;
   }
   if (auto m = root.optionalChild("measure"))
-    for (const auto& r : m->items()) s.measures.push_back(parseMeasure(r));
+    for (const auto& r : m->items()) {
+      s.measures.push_back(parseMeasure(r));
+      for (std::size_t k = 0; k + 1 < s.measures.size(); ++k)
+        if (s.measures[k].name == s.measures.back().name)
+          r.fail("a measurement name not used before (set 'name' to tell them apart)",
+                 fmt::format("a second '{}'", s.measures.back().name));
+    }
 
   // Every pair of materials that can touch needs an interaction.
   std::vector<int> particleMats;

@@ -1,8 +1,9 @@
 // The contact force pass. Two loops, both parallel over particles with no
 // shared writes: (1) each pair in i's half of the neighbour list evaluates its
-// contact into its own output slot; (2) each particle gathers its pair slots
-// (as first member, then as second member through the reverse index, always in
-// the same order), evaluates its wall contacts and adds gravity.
+// contact and writes what it puts on i into its slot in pair order and what
+// it puts on j into its slot in reverse order; (2) each particle sums its two
+// contiguous runs of slots (always in the same order, so the sum does not
+// depend on the thread count), evaluates its wall contacts and adds gravity.
 #include "grist/core/parallel.hpp"
 #include "grist/sim/force_loops.hpp"
 
@@ -24,71 +25,88 @@ struct ForceLoops {
     const bool minRadius = sim.scenario_.contactModel.rollingRadius == RollingRadius::Minimum;
     const Vec3 g = sim.scenario_.gravity;
 
+    const Vec3* __restrict pos = P.position.data();
+    const Vec3* __restrict vel = P.velocity.data();
+    const Vec3* __restrict omg = P.omega.data();
+    const double* __restrict rad = P.radius.data();
+    const double* __restrict mass = P.mass.data();
+    const double* __restrict inertia = P.inertia.data();
+    const int* __restrict material = P.material.data();
+    const std::uint32_t* __restrict start = L.start.data();
+    const std::uint32_t* __restrict partner = L.partner.data();
+    const std::uint32_t* __restrict slot = L.reverseSlot.data();
+    ContactHistory* __restrict hist = L.history.data();
+    ForceTorque* __restrict onFirst = L.onFirst.data();
+    ForceTorque* __restrict onSecond = L.onSecond.data();
+    std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
+
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
-      const Vec3 xi = P.position[i], vi = P.velocity[i], wi = P.omega[i];
-      const double ri = P.radius[i], mi = P.mass[i], Ii = P.inertia[i];
-      const int mati = P.material[i];
+      const Vec3 xi = pos[i], vi = vel[i], wi = omg[i];
+      const double ri = rad[i], mi = mass[i], Ii = inertia[i];
+      const int mati = material[i];
       std::uint32_t touching = 0;
-      for (std::uint32_t p = L.start[i]; p < L.start[i + 1]; ++p) {
-        const std::uint32_t j = L.partner[p];
-        const Vec3 d = xi - P.position[j];
-        const double rj = P.radius[j];
+      for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
+        const std::uint32_t j = partner[p];
+        const Vec3 d = xi - pos[j];
+        const double rj = rad[j];
         const double rs = ri + rj;
         const double dist2 = norm2(d);
-        ContactHistory& h = L.history[p];
-        PairOutput& out = L.output[p];
+        ContactHistory& h = hist[p];
         if (dist2 >= rs * rs) {
-          L.touching[p] = 0;
+          onFirst[p] = ForceTorque{};
+          onSecond[slot[p]] = ForceTorque{};
           if (!h.empty()) h = ContactHistory{};
           continue;
         }
-        L.touching[p] = 1;
         ++touching;
         const double dist = std::sqrt(dist2);
         ContactGeometry cg;
         cg.normal = dist > 0 ? d * (1.0 / dist) : Vec3{0, 0, 1};
         cg.overlap = rs - dist;
         const double ci = ri - 0.5 * cg.overlap, cj = rj - 0.5 * cg.overlap;
-        const Vec3 wj = P.omega[j];
+        const Vec3 wj = omg[j];
         // Velocity of i's contact point relative to j's (arms -ci n and +cj n).
-        const Vec3 vrel = vi - P.velocity[j] - cross(wi * ci + wj * cj, cg.normal);
+        const Vec3 vrel = vi - vel[j] - cross(wi * ci + wj * cj, cg.normal);
         const double vn = dot(vrel, cg.normal);
         cg.overlapRate = -vn;
         cg.tangentialVelocity = vrel - cg.normal * vn;
         cg.relativeOmega = wi - wj;
-        cg.radius = ri * rj / rs;
+        const double mj = mass[j], Ij = inertia[j];
+        // The harmonic means R*, m* and I* share one division: 1/(a b c) times
+        // the other two sums gives each reciprocal.
+        const double msum = mi + mj, isum = Ii + Ij;
+        const double q = 1.0 / (rs * msum * isum);
+        cg.radius = ri * rj * (q * msum * isum);
+        cg.mass = mi * mj * (q * rs * isum);
+        if constexpr (R == RollingModel::ConstantTorque) cg.spinInertia = Ii * Ij * (q * rs * msum);
         cg.rollingRadius = minRadius ? std::min(ri, rj) : cg.radius;
-        const double mj = P.mass[j], Ij = P.inertia[j];
-        cg.mass = mi * mj / (mi + mj);
-        const double Iri = Ii + mi * ri * ri, Irj = Ij + mj * rj * rj;
-        cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
-        cg.spinInertia = Ii * Ij / (Ii + Ij);
+        if constexpr (R == RollingModel::Epsd) {
+          const double Iri = Ii + mi * ri * ri, Irj = Ij + mj * rj * rj;
+          cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
+        }
         cg.dt = dt;
-        const ContactResult res = evaluateContact<N, T, R>(cg, pairs[mati * nm + P.material[j]], h);
+        const ContactResult res = evaluateContact<N, T, R>(cg, pairs[mati * nm + material[j]], h);
         const Vec3 nxft = cross(cg.normal, res.tangentialForce);
-        out.force = cg.normal * res.normalForce + res.tangentialForce;
-        out.torqueI = nxft * (-ci) + res.rollingTorque;
-        out.torqueJ = nxft * (-cj) - res.rollingTorque;
+        const Vec3 f = cg.normal * res.normalForce + res.tangentialForce;
+        onFirst[p] = {f, nxft * (-ci) + res.rollingTorque};
+        onSecond[slot[p]] = {-f, nxft * (-cj) - res.rollingTorque};
       }
-      sim.pairContactsOf_[i] = touching;
+      contactsOf[i] = touching;
     }
 
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
-      Vec3 f = g * P.mass[i];
+      Vec3 f = g * mass[i];
       Vec3 t;
-      for (std::uint32_t p = L.start[i]; p < L.start[i + 1]; ++p) {
-        if (!L.touching[p]) continue;
-        f += L.output[p].force;
-        t += L.output[p].torqueI;
+      for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
+        f += onFirst[p].force;
+        t += onFirst[p].torque;
       }
-      for (std::uint32_t k = L.reverseStart[i]; k < L.reverseStart[i + 1]; ++k) {
-        const std::uint32_t p = L.reversePair[k];
-        if (!L.touching[p]) continue;
-        const PairOutput& o = L.output[p];
-        f -= o.force;
-        t += o.torqueJ;
+      const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
+      for (std::uint32_t k = r0; k < r1; ++k) {
+        f += onSecond[k].force;
+        t += onSecond[k].torque;
       }
       std::uint32_t touching = 0;
       const double ri = P.radius[i], mi = P.mass[i], Ii = P.inertia[i];

@@ -26,6 +26,7 @@ void appendParticle(std::string& s, const ParticleStore& P, std::size_t i, const
 OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path directory)
     : sim_(sim), dir_(std::move(directory)), lastFlush_(std::chrono::steady_clock::now()) {
   ensureDirectory(dir_);
+  removeStaleOutput();
   const Scenario& s = sim.scenario();
   if (wants("energy"))
     tables_["energy"] = std::make_unique<CsvTable>(std::vector<std::string>{
@@ -58,6 +59,23 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
       }
     VtkArray wid{"wall", 1, {}, wallId};
     writeFileAtomic(dir_ / "vtk" / "walls.vtp", vtkTriangles(verts, tris, {wid}));
+  }
+}
+
+void OutputWriter::removeStaleOutput() {
+  // A rerun into the same folder must not leave an earlier run's frames (or
+  // its results.json) looking like this run's. Only grist's own names go.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::remove(dir_ / "results.json", ec);
+  fs::remove(dir_ / "particles.csv", ec);
+  for (const char* sub : {"vtk", "particles"}) {
+    if (!fs::is_directory(dir_ / sub, ec)) continue;
+    for (const auto& e : fs::directory_iterator(dir_ / sub, ec)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("particles_", 0) == 0 && (e.path().extension() == ".vtp" || e.path().extension() == ".csv"))
+        fs::remove(e.path(), ec);
+    }
   }
 }
 

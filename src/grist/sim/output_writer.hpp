@@ -30,6 +30,7 @@ class OutputWriter {
   void writeVtk();
   void writeParticleRecords();
   bool wants(const std::string& series) const;
+  void removeStaleOutput();
 
   const Simulation& sim_;
   std::filesystem::path dir_;
