@@ -19,6 +19,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(grist_warnings INTERFACE)
 target_compile_options(grist_warnings INTERFACE -Wall -Wextra -Wpedantic)

@@ -1,6 +1,7 @@
 // The "settle" benchmark driver: times the step loop of a scenario after
 // insertion and reports particle-steps/s overall and over the last 3/4 of the
 // steps (bed mostly settled), peak memory and the final state, as JSON.
+// "particles" are spheres; with multi-sphere grains the body figures follow.
 // Usage: grist_settle_bench SCENARIO [--steps N] [--threads T]
 #include <fmt/format.h>
 #include <omp.h>
@@ -65,6 +66,25 @@ int main(int argc, char** argv) {
     r["contacts_per_particle"] = 2.0 * static_cast<double>(sim.particleContacts()) / n;
     r["wall_contacts"] = sim.wallContacts();
     r["centre_of_mass_height"] = zc / mass;
+    if (sim.rigidBodies()) {
+      // Clumps: body-steps and sphere-steps, contacts per body, mean sphere height.
+      const auto& B = sim.bodies();
+      const double nb = static_cast<double>(B.size());
+      double zs = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) zs += P.position[i].z;
+      r["bodies"] = B.size();
+      r["body_mass"] = B.size() ? B.mass[0] : 0.0;
+      r["body_steps_per_second"] = nb * static_cast<double>(steps) / all;
+      r["body_steps_per_second_last_3_4"] = nb * static_cast<double>(steps - split) / late;
+      r["sphere_sphere_contacts_per_body"] = 2.0 * static_cast<double>(sim.particleContacts()) / nb;
+      r["mean_sphere_height"] = zs / n;
+      double zb = 0, mb = 0;
+      for (std::size_t b = 0; b < B.size(); ++b) {
+        zb += B.mass[b] * B.position[b].z;
+        mb += B.mass[b];
+      }
+      r["centre_of_mass_height"] = zb / mb;
+    }
     for (const auto& m : sim.scenario().measures)
       if (m.type == "packing_fraction") r["packing_fraction_" + m.name] = grist::packingFraction(P, *m.region);
     rusage ru{};

@@ -3,17 +3,27 @@ add_library(grist_lib STATIC
   core/error.cpp
   material/material.cpp
   particles/particle_store.cpp
+  particles/body_store.cpp
   particles/size_distribution.cpp
   geometry/surface.cpp
   geometry/wall.cpp
+  geometry/motion.cpp
+  geometry/stl_reader.cpp
+  geometry/mesh_contact.cpp
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   contact/contact_model.cpp
   contact/restitution_map.cpp
   integrate/timestep.cpp
   analysis/bulk_measures.cpp
+  shape/mass_properties.cpp
+  shape/union_octree.cpp
+  shape/clump_shape.cpp
+  shape/stl_packing.cpp
+  shape/shape_spec.cpp
   scenario/yaml_reader.cpp
   scenario/scenario.cpp
+  scenario/particle_template.cpp
   io/atomic_file.cpp
   io/csv_table.cpp
   io/pvd_writer.cpp
@@ -23,9 +33,10 @@ add_library(grist_lib STATIC
   sim/inserter.cpp
   sim/output_writer.cpp
   sim/run.cpp
+  sim/rigid_motion.cpp
 )
 target_include_directories(grist_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grist_lib
   PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-  PRIVATE grist_warnings)
+  PRIVATE grist_warnings Eigen3::Eigen)
 target_compile_options(grist_lib PRIVATE ${GRIST_OPT_FLAGS})

@@ -73,18 +73,19 @@ double sphereBoxVolume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi) 
   return adaptiveSimpson(area, z1, z2, fa, fm, fb, whole, 1e-10 * r * r * r, 30);
 }
 
-double packingFraction(const ParticleStore& p, const Region& region) {
+double weightedVolumeIn(const ParticleStore& p, const Region& region, const std::vector<double>* weight) {
   double solid = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (region.kind == Region::Kind::Box)
-      solid += sphereBoxVolume(p.position[i], p.radius[i], region.min, region.max);
-    else if (region.contains(p.position[i]))
-      solid += sphereVolume(p.radius[i]);
+    double v = 0;
+    if (region.kind == Region::Kind::Box) v = sphereBoxVolume(p.position[i], p.radius[i], region.min, region.max);
+    else if (region.contains(p.position[i])) v = sphereVolume(p.radius[i]);
+    solid += weight ? (*weight)[i] * v : v;
   }
-  return solid / region.volume();
+  return solid;
 }
 
-BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice) {
+BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice,
+                    const std::vector<double>* overlapCorrection) {
   BedHeight out;
   if (p.size() == 0 || !(slice > 0)) return out;
   const Vec3 up = norm(gravity) > 0 ? normalized(-gravity) : Vec3{0, 0, 1};
@@ -93,7 +94,7 @@ BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice) {
     const double h = dot(p.position[i], up);
     bottom = std::min(bottom, h - p.radius[i]);
     top = std::max(top, h + p.radius[i]);
-    out.solidVolume += sphereVolume(p.radius[i]);
+    out.solidVolume += sphereVolume(p.radius[i]) * (overlapCorrection ? (*overlapCorrection)[i] : 1.0);
   }
   const std::size_t ns = static_cast<std::size_t>(std::ceil((top - bottom) / slice)) + 1;
   std::vector<double> vol(ns, 0.0);
@@ -106,7 +107,7 @@ BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice) {
       const double a = std::max(bottom + k * slice, h - r), b = std::min(bottom + (k + 1) * slice, h + r);
       if (b <= a) continue;
       auto F = [&](double z) { return r * r * z - (z - h) * (z - h) * (z - h) / 3.0; };
-      vol[k] += kPi * (F(b) - F(a));
+      vol[k] += kPi * (F(b) - F(a)) * (overlapCorrection ? (*overlapCorrection)[i] : 1.0);
     }
   }
   std::vector<double> lower(vol.begin(), vol.begin() + std::max<std::size_t>(1, ns * 6 / 10));

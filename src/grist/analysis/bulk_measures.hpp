@@ -15,9 +15,17 @@ double discRectangleArea(double rho, double x1, double x2, double y1, double y2)
 /// cross-sections, adaptive Simpson in z (relative error < 1e-9 of r^3).
 double sphereBoxVolume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi);
 
-/// Solid volume of all particles inside `region` divided by its volume
-/// (boxes: exact sphere-box intersection; cylinders: particles counted by centre).
-double packingFraction(const ParticleStore& p, const Region& region);
+/// Sum over spheres of weight x (volume of the sphere inside `region`)
+/// (boxes: exact sphere-box intersection; cylinders: whole spheres counted by
+/// centre). `weight` (one per sphere, may be null = 1) corrects for the
+/// overlap of the spheres of one multi-sphere grain (union / sum of sphere
+/// volumes) and, for a bulk density, multiplies by the grain density.
+double weightedVolumeIn(const ParticleStore& p, const Region& region, const std::vector<double>* weight);
+/// Solid volume inside `region` divided by its volume.
+inline double packingFraction(const ParticleStore& p, const Region& region,
+                              const std::vector<double>* overlapCorrection = nullptr) {
+  return weightedVolumeIn(p, region, overlapCorrection) / region.volume();
+}
 
 struct BedHeight {
   double height = 0;      ///< surface level above the lowest particle bottom, m
@@ -29,6 +37,7 @@ struct BedHeight {
 /// value (the median over the lower 60 % of the bed); the surface is where
 /// it falls to half the bulk value (linear interpolation between slices), the
 /// level a volume-equivalent flat surface would have.
-BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice);
+BedHeight bedHeight(const ParticleStore& p, const Vec3& gravity, double slice,
+                    const std::vector<double>* overlapCorrection = nullptr);
 
 }  // namespace grist

@@ -37,7 +37,8 @@ void forEachForwardCell(const CellGrid& g, std::uint32_t c, Visit&& visit) {
 
 void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& cellStart,
                        const std::vector<std::uint32_t>& cellOfParticle, const std::vector<Vec3>& pos,
-                       const std::vector<double>& radius, double skin, NeighborList& list) {
+                       const std::vector<double>& radius, double skin, NeighborList& list,
+                       const std::uint32_t* body) {
   const std::uint32_t n = static_cast<std::uint32_t>(pos.size());
   std::vector<std::uint32_t> count(n + 1, 0);
 
@@ -49,7 +50,7 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
       const std::uint32_t e = cellStart[c + 1];
       for (std::uint32_t j = b; j < e; ++j) {
         const double cut = ri + radius[j];
-        if (norm2(xi - pos[j]) < cut * cut) emit(j);
+        if (norm2(xi - pos[j]) < cut * cut && (!body || body[i] != body[j])) emit(j);
       }
     });
   };

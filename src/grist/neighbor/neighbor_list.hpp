@@ -33,9 +33,11 @@ struct NeighborList {
 };
 
 /// Build the list for particles already sorted by cell (cellStart from CellGrid::sortByCell).
+/// With `body` (one index per particle), spheres of the same rigid body are never paired.
 void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& cellStart,
                        const std::vector<std::uint32_t>& cellOfParticle, const std::vector<Vec3>& pos,
-                       const std::vector<double>& radius, double skin, NeighborList& list);
+                       const std::vector<double>& radius, double skin, NeighborList& list,
+                       const std::uint32_t* body = nullptr);
 
 /// A contact's history detached from the list, keyed by particle indices.
 struct HistoryRecord {

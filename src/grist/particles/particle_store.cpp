@@ -23,6 +23,27 @@ std::size_t ParticleStore::add(std::int64_t pid, int templ, int mat, double r, d
   return id.size() - 1;
 }
 
+std::size_t ParticleStore::addElement(std::int64_t bodyId, int templ, int mat, double r, double bodyMass,
+                                      double bodyInertia, std::uint32_t bodyIndex, const Vec3& offsetInBody,
+                                      const Vec3& x) {
+  id.push_back(bodyId);
+  templateId.push_back(templ);
+  material.push_back(mat);
+  radius.push_back(r);
+  mass.push_back(bodyMass);
+  invMass.push_back(1.0 / bodyMass);
+  inertia.push_back(bodyInertia);
+  invInertia.push_back(1.0 / bodyInertia);
+  position.push_back(x);
+  velocity.push_back({});
+  omega.push_back({});
+  force.push_back({});
+  torque.push_back({});
+  body.push_back(bodyIndex);
+  offset.push_back(offsetInBody);
+  return id.size() - 1;
+}
+
 namespace {
 template <class T>
 void applyOrder(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
@@ -50,7 +71,12 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     applyOrder(inertia, order, s);
     applyOrder(invInertia, order, s);
   }
+  if (!body.empty()) {
+    std::vector<std::uint32_t> sb;
+    applyOrder(body, order, sb);
+  }
   std::vector<Vec3> s;
+  if (!offset.empty()) applyOrder(offset, order, s);
   applyOrder(position, order, s);
   applyOrder(velocity, order, s);
   applyOrder(omega, order, s);

@@ -15,11 +15,19 @@ struct ParticleStore {
   std::vector<int> material;
   std::vector<double> radius, mass, invMass, inertia, invInertia;
   std::vector<Vec3> position, velocity, omega, force, torque;
+  // Multi-sphere runs only (empty otherwise): the owning body and the
+  // element's centre in the body's principal frame.
+  std::vector<std::uint32_t> body;
+  std::vector<Vec3> offset;
 
   std::size_t size() const { return id.size(); }
   /// Append one solid sphere of uniform density; returns its index.
   std::size_t add(std::int64_t pid, int templ, int mat, double r, double density, const Vec3& x,
                   const Vec3& v, const Vec3& w);
+  /// Append one element of a rigid body: mass and inertia are the body's
+  /// (what the contact law needs for m* and the rolling limits).
+  std::size_t addElement(std::int64_t bodyId, int templ, int mat, double r, double bodyMass, double bodyInertia,
+                         std::uint32_t bodyIndex, const Vec3& offsetInBody, const Vec3& x);
   /// Reorder so that new index k holds old element order[k] (order may drop elements).
   void permute(const std::vector<std::uint32_t>& order);
 };

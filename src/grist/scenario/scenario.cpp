@@ -132,6 +132,16 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
   in.velocity = r.vec3("velocity", {});
   in.angularVelocity = r.vec3("angular_velocity", {});
   in.start = r.nonNegative("start", 0);
+  auto quaternion = [](const YamlReader& q) {
+    const std::vector<double> v = q.asNumbers();
+    if (v.size() != 4) q.fail("a unit quaternion [w, x, y, z] (body to world)", YamlReader::describe(q.node()));
+    const Quat u{v[0], v[1], v[2], v[3]};
+    if (!(u.norm() > 0)) q.fail("a non-zero quaternion", "[0, 0, 0, 0]");
+    return u.normalized();
+  };
+  if (auto o = r.optionalChild("orientation")) {
+    if (!(o->isScalar() && o->asString() == "random")) in.orientation = quaternion(*o);
+  }
   const long long attempts = r.integer("max_attempts", 1000);
   if (attempts < 1 || attempts > 1'000'000'000)
     r.failKey("max_attempts", "a whole number from 1 to 1000000000", fmt::format("{}", attempts));
@@ -170,7 +180,19 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
     };
     perParticle("velocities", in.velocities, in.velocity);
     perParticle("angular_velocities", in.angularVelocities, in.angularVelocity);
-    if (auto d = r.optionalChild("diameters")) {
+    if (auto o = r.optionalChild("orientations")) {
+      for (const auto& q : o->items()) in.orientations.push_back(quaternion(q));
+      if (in.orientations.size() != in.positions.size())
+        o->fail(fmt::format("one quaternion per position ({})", in.positions.size()),
+                fmt::format("{}", in.orientations.size()));
+    }
+    const bool clump = s.templates[static_cast<std::size_t>(in.particleTemplate)].isClump();
+    if (r.has(clump ? "diameters" : "sizes"))
+      r.failKey(clump ? "diameters" : "sizes",
+                clump ? "'sizes' (the multi-sphere template's size) for a multi-sphere template"
+                      : "'diameters' for a sphere template",
+                clump ? "'diameters'" : "'sizes'");
+    if (auto d = r.optionalChild(clump ? "sizes" : "diameters")) {
       in.diameters = d->asNumbers();
       if (in.diameters.size() != in.positions.size())
         d->fail(fmt::format("one diameter per position ({})", in.positions.size()),
@@ -195,8 +217,8 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
     if (mode == "count" || mode == "mass") {
       // Refuse now what random placement cannot do, so `grist check` says so.
       const ParticleTemplate& t = s.templates[static_cast<std::size_t>(in.particleTemplate)];
-      const double solid = mode == "count" ? static_cast<double>(in.count) * t.diameter.meanVolume()
-                                           : in.mass / s.materials[static_cast<std::size_t>(t.material)].density;
+      const double solid = mode == "count" ? static_cast<double>(in.count) * t.meanVolume()
+                                           : in.mass / t.density(s.materials[static_cast<std::size_t>(t.material)]);
       const double fill = solid / in.region->volume();
       if (fill > kMaxRandomFill)
         r.failKey(mode, fmt::format("at most what random placement can fit in the region (solid fraction <= {})",
@@ -277,9 +299,9 @@ OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
 MeasureSpec parseMeasure(const YamlReader& r) {
   r.requireMap("a measurement");
   MeasureSpec m;
-  m.type = r.choice("type", {"packing_fraction", "bed_height"});
+  m.type = r.choice("type", {"packing_fraction", "bulk_density", "bed_height"});
   m.name = r.string("name", m.type);
-  if (m.type == "packing_fraction") m.region = parseRegion(r.child("region"));
+  if (m.type == "packing_fraction" || m.type == "bulk_density") m.region = parseRegion(r.child("region"));
   if (m.type == "bed_height") m.slice = r.positive("slice", 0.0);
   r.finish();
   return m;
@@ -413,8 +435,11 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
       ParticleTemplate pt;
       pt.name = n;
       pt.material = materialRef(t.child("material"));
-      t.choice("shape", {"sphere"});
-      pt.diameter = SizeDistribution::parse(t.child("diameter"));
+      if (t.choice("shape", {"sphere", "multisphere"}) == "sphere") {
+        pt.diameter = SizeDistribution::parse(t.child("diameter"));
+      } else {
+        pt.clump = parseMultisphere(t);
+      }
       t.finish();
       s.templates.push_back(std::move(pt));
     }

@@ -11,6 +11,7 @@
 #include "grist/geometry/wall.hpp"
 #include "grist/material/material.hpp"
 #include "grist/particles/size_distribution.hpp"
+#include "grist/shape/shape_spec.hpp"
 
 namespace grist {
 
@@ -23,10 +24,36 @@ struct Region {
   double volume() const;
 };
 
+/// One body of a template at a given size, ready to place: sphere centres
+/// and radii in the principal frame, mass and principal moments.
+struct BodyGeometry {
+  std::vector<Vec3> offsets;
+  std::vector<double> radii;
+  double mass = 0;
+  Vec3 principalInertia;
+  double boundingRadius = 0;  ///< of the spheres about the centre of mass
+};
+
 struct ParticleTemplate {
   std::string name;
   int material = -1;
-  SizeDistribution diameter = SizeDistribution::fixed(1e-3);
+  SizeDistribution diameter = SizeDistribution::fixed(1e-3);  ///< spheres
+  std::optional<ClumpTemplateSpec> clump;                      ///< multi-sphere grains
+
+  bool isClump() const { return clump.has_value(); }
+  /// Diameter for spheres, the shape's size (e.g. grain length) for clumps.
+  const SizeDistribution& sizes() const { return clump ? clump->size : diameter; }
+  double density(const Material& m) const;
+  /// The body at size s (a value drawn from sizes()).
+  BodyGeometry bodyAt(double size, const Material& m) const;
+  /// Smallest and largest sphere diameter over the size range (time step, cells).
+  double minElementDiameter() const;
+  double maxElementDiameter() const;
+  /// Number mean of the solid volume of one body, m3.
+  double meanVolume() const;
+  /// Union volume / sum of sphere volumes (1 for a sphere): weights each
+  /// sphere's volume so overlaps inside a grain are counted once.
+  double overlapCorrection() const;
 };
 
 /// Random sequential addition jams near a solid fraction of 0.38 (Widom 1966;
@@ -42,7 +69,9 @@ struct InsertSpec {
   double mass = 0;              ///< Mass, kg; Rate: optional total
   std::optional<Region> region;
   std::vector<Vec3> positions, velocities, angularVelocities;  ///< Explicit (per particle)
-  std::vector<double> diameters;   ///< Explicit: optional per-particle diameters
+  std::vector<double> diameters;   ///< Explicit: optional per-particle sizes
+  std::vector<Quat> orientations;  ///< Explicit: optional per-particle orientations
+  std::optional<Quat> orientation; ///< all generated bodies; none = uniformly random
   Vec3 velocity, angularVelocity;  ///< common initial velocity of generated particles
   double start = 0;                ///< s
   double stop = 0;                 ///< s, Rate only (0 = until the end)
@@ -70,7 +99,7 @@ struct OutputSpec {
 };
 
 struct MeasureSpec {
-  std::string type;  ///< packing_fraction, bed_height
+  std::string type;  ///< packing_fraction, bulk_density, bed_height
   std::string name;
   std::optional<Region> region;
   double slice = 0;  ///< bed_height: slice thickness, m (0 = a quarter of the largest diameter)

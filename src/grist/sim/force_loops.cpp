@@ -23,7 +23,8 @@ struct ForceLoops {
     const int nm = sim.materialCount_;
     const PairParams* pairs = sim.pairs_.data();
     const bool minRadius = sim.scenario_.contactModel.rollingRadius == RollingRadius::Minimum;
-    const Vec3 g = sim.scenario_.gravity;
+    // Multi-sphere bodies take gravity at their centre of mass (reduceToBodies).
+    const Vec3 g = sim.rigid_ ? Vec3{} : sim.scenario_.gravity;
 
     const Vec3* __restrict pos = P.position.data();
     const Vec3* __restrict vel = P.velocity.data();

@@ -16,7 +16,7 @@ namespace grist {
 Inserter::Inserter(Simulation& sim) : sim_(sim) {
   const Scenario& s = sim.scenario();
   double dmax = 0;
-  for (const auto& t : s.templates) dmax = std::max(dmax, t.diameter.maxDiameter());
+  for (const auto& t : s.templates) dmax = std::max(dmax, t.maxElementDiameter());
   cell_ = dmax > 0 ? dmax : 1.0;
   for (std::size_t k = 0; k < s.inserts.size(); ++k) {
     State st;
@@ -24,10 +24,11 @@ Inserter::Inserter(Simulation& sim) : sim_(sim) {
     states_.push_back(st);
     const InsertSpec& in = s.inserts[k];
     if (in.region && (in.mode == InsertSpec::Mode::Count || in.mode == InsertSpec::Mode::Mass)) {
-      const double meanV = s.templates[in.particleTemplate].diameter.meanVolume();
+      const double meanV = s.templates[in.particleTemplate].meanVolume();
       const double solid = in.mode == InsertSpec::Mode::Count
                                ? static_cast<double>(in.count) * meanV
-                               : in.mass / s.materials[s.templates[in.particleTemplate].material].density;
+                               : in.mass / s.templates[in.particleTemplate].density(
+                                             s.materials[s.templates[in.particleTemplate].material]);
       const double fill = solid / in.region->volume();
       if (fill > kMaxRandomFill)
         throw Error(in.where, fmt::format("a region that random placement can fill (solid fraction <= {})",
@@ -76,33 +77,74 @@ bool Inserter::overlapsAnything(const Vec3& c, double r) const {
   return false;
 }
 
-bool Inserter::tryPlace(const InsertSpec& in, State& st, double d) {
-  const Region& g = *in.region;
-  const double r = 0.5 * d;
+Quat Inserter::orientationFor(const InsertSpec& in, State& st) {
+  if (in.orientation) return *in.orientation;
+  // Uniform random rotation (Shoemake 1992, "Uniform random rotations").
+  const double u1 = st.rng.uniform(), u2 = 2 * kPi * st.rng.uniform(), u3 = 2 * kPi * st.rng.uniform();
+  const double a = std::sqrt(1 - u1), b = std::sqrt(u1);
+  return Quat{a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)}.normalized();
+}
+
+bool Inserter::fits(const BodyGeometry& g, const Vec3& c, const Quat& q) const {
+  for (std::size_t k = 0; k < g.radii.size(); ++k)
+    if (overlapsAnything(c + q.rotate(g.offsets[k]), g.radii[k])) return false;
+  return true;
+}
+
+void Inserter::commit(const InsertSpec& in, State& st, const BodyGeometry& g, const Vec3& c, const Quat& q,
+                      const Vec3& v, const Vec3& w) {
+  ParticleStore& P = sim_.particles_;
+  const ParticleTemplate& t = sim_.scenario().templates[in.particleTemplate];
+  const std::int64_t id = sim_.nextId_++;
+  if (sim_.rigid_) {
+    BodyStore& B = sim_.bodies_;
+    const auto b = static_cast<std::uint32_t>(B.add(id, in.particleTemplate, g.mass, g.principalInertia, c, q, v, w));
+    // Elements carry the body's mass and smallest principal moment for the
+    // contact law (m*, rolling limits).
+    const double iMin = std::min({g.principalInertia.x, g.principalInertia.y, g.principalInertia.z});
+    const std::size_t first = P.size();
+    for (std::size_t k = 0; k < g.radii.size(); ++k) {
+      const Vec3 x = c + q.rotate(g.offsets[k]);
+      const std::size_t e = P.addElement(id, in.particleTemplate, t.material, g.radii[k], g.mass, iMin, b,
+                                         g.offsets[k], x);
+      sim_.positionAtBuild_.push_back(x);
+      addToHash(static_cast<std::uint32_t>(e));
+    }
+    sim_.placeElements(first);
+  } else {
+    const std::size_t e = P.add(id, in.particleTemplate, t.material, g.radii[0],
+                                t.density(sim_.scenario().materials[t.material]), c, v, w);
+    sim_.positionAtBuild_.push_back(c);
+    addToHash(static_cast<std::uint32_t>(e));
+  }
+  ++st.done;
+  st.massDone += g.mass;
+  ++total_;
+}
+
+bool Inserter::tryPlace(const InsertSpec& in, State& st, double size) {
+  const Region& reg = *in.region;
+  const ParticleTemplate& t = sim_.scenario().templates[in.particleTemplate];
+  const BodyGeometry g = t.bodyAt(size, sim_.scenario().materials[t.material]);
+  const double r = g.boundingRadius;
   for (int attempt = 0; attempt < in.maxAttempts; ++attempt) {
     Vec3 c;
-    if (g.kind == Region::Kind::Box) {
+    if (reg.kind == Region::Kind::Box) {
       for (int a = 0; a < 3; ++a) {
-        const double lo = g.min[a] + r, hi = g.max[a] - r;
-        c[a] = lo < hi ? st.rng.uniform(lo, hi) : 0.5 * (g.min[a] + g.max[a]);
+        const double lo = reg.min[a] + r, hi = reg.max[a] - r;
+        c[a] = lo < hi ? st.rng.uniform(lo, hi) : 0.5 * (reg.min[a] + reg.max[a]);
       }
     } else {
-      const double rho = std::max(0.0, g.radius - r) * std::sqrt(st.rng.uniform());
+      const double rho = std::max(0.0, reg.radius - r) * std::sqrt(st.rng.uniform());
       const double phi = 2 * kPi * st.rng.uniform();
-      const double h = st.rng.uniform(std::min(r, 0.5 * g.length), std::max(g.length - r, 0.5 * g.length));
-      const Vec3 e1 = anyPerpendicular(g.axis), e2 = cross(g.axis, e1);
-      c = g.base + g.axis * h + e1 * (rho * std::cos(phi)) + e2 * (rho * std::sin(phi));
+      const double h =
+          st.rng.uniform(std::min(r, 0.5 * reg.length), std::max(reg.length - r, 0.5 * reg.length));
+      const Vec3 e1 = anyPerpendicular(reg.axis), e2 = cross(reg.axis, e1);
+      c = reg.base + reg.axis * h + e1 * (rho * std::cos(phi)) + e2 * (rho * std::sin(phi));
     }
-    if (overlapsAnything(c, r)) continue;
-    const ParticleTemplate& t = sim_.scenario().templates[in.particleTemplate];
-    const Material& m = sim_.scenario().materials[t.material];
-    const std::size_t idx = sim_.particles_.add(sim_.nextId_++, in.particleTemplate, t.material, r, m.density, c,
-                                                in.velocity, in.angularVelocity);
-    sim_.positionAtBuild_.push_back(c);
-    addToHash(static_cast<std::uint32_t>(idx));
-    ++st.done;
-    st.massDone += m.density * sphereVolume(r);
-    ++total_;
+    const Quat q = t.isClump() ? orientationFor(in, st) : Quat{};
+    if (!fits(g, c, q)) continue;
+    commit(in, st, g, c, q, in.velocity, in.angularVelocity);
     return true;
   }
   return false;
@@ -126,11 +168,11 @@ bool Inserter::insertDue(double t) {
     const Material& mat = s.materials[tpl.material];
     if (in.mode == InsertSpec::Mode::Explicit) {
       for (std::size_t p = 0; p < in.positions.size(); ++p) {
-        const double d = in.diameters.empty() ? tpl.diameter.sample(st.rng) : in.diameters[p];
-        sim_.particles_.add(sim_.nextId_++, in.particleTemplate, tpl.material, 0.5 * d, mat.density,
-                            in.positions[p], in.velocities[p], in.angularVelocities[p]);
-        sim_.positionAtBuild_.push_back(in.positions[p]);
-        ++total_;
+        const double size = in.diameters.empty() ? tpl.sizes().sample(st.rng) : in.diameters[p];
+        const Quat q = !in.orientations.empty() ? in.orientations[p]
+                       : tpl.isClump()          ? orientationFor(in, st)
+                                                : Quat{};
+        commit(in, st, tpl.bodyAt(size, mat), in.positions[p], q, in.velocities[p], in.angularVelocities[p]);
       }
       st.finished = any = true;
       hashBuilt = false;
@@ -147,7 +189,7 @@ bool Inserter::insertDue(double t) {
       for (;;) {
         if (in.mode == InsertSpec::Mode::Count && st.done >= in.count) break;
         if (in.mode == InsertSpec::Mode::Mass && st.massDone >= in.mass) break;
-        const double d = tpl.diameter.sample(st.rng);
+        const double d = tpl.sizes().sample(st.rng);
         if (!place(d))
           throw Error(in.where, "room in the region for every particle",
                       fmt::format("no free spot for particle {} after {} random tries ({} placed)", st.done + 1,
@@ -162,7 +204,7 @@ bool Inserter::insertDue(double t) {
     // fit now is retried at the next batch.
     st.lastBatch = t;
     const double elapsed = (in.stop > 0 ? std::min(t, in.stop) : t) - in.start;
-    const double meanMass = mat.density * tpl.diameter.meanVolume();
+    const double meanMass = tpl.density(mat) * tpl.meanVolume();
     for (;;) {
       const bool countCapped = in.count > 0 && st.done >= in.count;
       const bool massCapped = in.mass > 0 && st.massDone >= in.mass;
@@ -170,7 +212,7 @@ bool Inserter::insertDue(double t) {
                                         : static_cast<double>(st.done) < std::floor(in.rate * elapsed + 1e-9);
       if (countCapped || massCapped) { st.finished = true; break; }
       if (!behind) break;
-      const double d = tpl.diameter.sample(st.rng);
+      const double d = tpl.sizes().sample(st.rng);
       if (!place(d)) break;
       any = true;
     }

@@ -37,7 +37,11 @@ class Inserter {
   };
   void buildHash();
   bool overlapsAnything(const Vec3& c, double r) const;
-  bool tryPlace(const InsertSpec& in, State& st, double diameter);
+  bool tryPlace(const InsertSpec& in, State& st, double size);
+  Quat orientationFor(const InsertSpec& in, State& st);
+  bool fits(const BodyGeometry& g, const Vec3& c, const Quat& q) const;
+  void commit(const InsertSpec& in, State& st, const BodyGeometry& g, const Vec3& c, const Quat& q,
+              const Vec3& v, const Vec3& w);
   std::uint64_t key(int x, int y, int z) const;
   void addToHash(std::uint32_t index);
 

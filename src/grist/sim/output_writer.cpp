@@ -14,6 +14,7 @@ namespace grist {
 namespace {
 constexpr double kFlushSeconds = 5.0;
 const char* kParticleHeader = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+const char* kBodyHeader = "id,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz\n";
 
 void appendParticle(std::string& s, const ParticleStore& P, std::size_t i, const double* time) {
   if (time) s += fmt::format("{},", *time);
@@ -28,9 +29,15 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   ensureDirectory(dir_);
   removeStaleOutput();
   const Scenario& s = sim.scenario();
-  if (wants("energy"))
-    tables_["energy"] = std::make_unique<CsvTable>(std::vector<std::string>{
-        "time", "kinetic_translational", "kinetic_rotational", "potential", "total"});
+  if (wants("energy")) {
+    std::vector<std::string> cols = {"time", "kinetic_translational", "kinetic_rotational", "potential", "total"};
+    // Multi-sphere: the rotational part about each principal axis, in
+    // ascending order of moment (axis 1 is the symmetry axis of a prolate
+    // grain; seed 004 Fig. 5).
+    if (sim.rigidBodies())
+      cols.insert(cols.end(), {"rotational_axis_1", "rotational_axis_2", "rotational_axis_3"});
+    tables_["energy"] = std::make_unique<CsvTable>(cols);
+  }
   if (wants("contacts"))
     tables_["contacts"] = std::make_unique<CsvTable>(std::vector<std::string>{
         "time", "particles", "particle_particle", "particle_wall", "contacts_per_particle", "neighbor_pairs"});
@@ -41,7 +48,8 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
     tables_["walls"] = std::make_unique<CsvTable>(cols);
   }
   if (wants("particles")) {
-    if (s.output.particlesLayout == "single") particlesLong_ = std::string("time,") + kParticleHeader;
+    if (s.output.particlesLayout == "single")
+      particlesLong_ = std::string("time,") + (sim.rigidBodies() ? kBodyHeader : kParticleHeader);
     else ensureDirectory(dir_ / "particles");
   }
   if (s.output.vtk) {
@@ -73,7 +81,8 @@ void OutputWriter::removeStaleOutput() {
     if (!fs::is_directory(dir_ / sub, ec)) continue;
     for (const auto& e : fs::directory_iterator(dir_ / sub, ec)) {
       const std::string n = e.path().filename().string();
-      if (n.rfind("particles_", 0) == 0 && (e.path().extension() == ".vtp" || e.path().extension() == ".csv"))
+      if ((n.rfind("particles_", 0) == 0 || n.rfind("bodies_", 0) == 0) &&
+          (e.path().extension() == ".vtp" || e.path().extension() == ".csv"))
         fs::remove(e.path(), ec);
     }
   }
@@ -89,7 +98,10 @@ void OutputWriter::frame() {
   const double t = sim_.time();
   if (auto it = tables_.find("energy"); it != tables_.end()) {
     const Energies e = sim_.energies();
-    it->second->addRow({t, e.translational, e.rotational, e.potential, e.kinetic() + e.potential});
+    std::vector<double> row = {t, e.translational, e.rotational, e.potential, e.kinetic() + e.potential};
+    if (sim_.rigidBodies())
+      row.insert(row.end(), {e.rotationalByAxis.x, e.rotationalByAxis.y, e.rotationalByAxis.z});
+    it->second->addRow(row);
   }
   if (auto it = tables_.find("contacts"); it != tables_.end()) {
     const double n = static_cast<double>(sim_.particles().size());
@@ -112,7 +124,36 @@ void OutputWriter::frame() {
   if (std::chrono::duration<double>(now - lastFlush_).count() > kFlushSeconds) flush();
 }
 
+void OutputWriter::writeBodyRecords() {
+  const Scenario& s = sim_.scenario();
+  const BodyStore& B = sim_.bodies();
+  std::vector<std::size_t> rows;
+  if (s.output.particleIds.empty()) {
+    for (std::size_t b = 0; b < B.size(); ++b) rows.push_back(b);
+    std::sort(rows.begin(), rows.end(), [&](std::size_t a, std::size_t b) { return B.id[a] < B.id[b]; });
+  } else {
+    for (long long id : s.output.particleIds)
+      if (const long long b = sim_.bodyIndexOf(id); b >= 0) rows.push_back(static_cast<std::size_t>(b));
+  }
+  const double t = sim_.time();
+  const bool single = s.output.particlesLayout == "single";
+  std::string csv = single ? std::string() : fmt::format("# time = {}\n", t) + kBodyHeader;
+  std::string& out = single ? particlesLong_ : csv;
+  for (std::size_t b : rows) {
+    if (single) out += fmt::format("{},", t);
+    const Vec3 &x = B.position[b], &v = B.velocity[b], &w = B.omega[b];
+    const Quat& q = B.orientation[b];
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", B.id[b], x.x, x.y, x.z, q.w, q.x, q.y, q.z,
+                       v.x, v.y, v.z, w.x, w.y, w.z);
+  }
+  if (!single) writeFileAtomic(dir_ / "particles" / fmt::format("particles_{:06d}.csv", frames_), csv);
+}
+
 void OutputWriter::writeParticleRecords() {
+  if (sim_.rigidBodies()) {
+    writeBodyRecords();
+    return;
+  }
   const Scenario& s = sim_.scenario();
   const ParticleStore& P = sim_.particles();
   // Records are in id order, whatever the memory order after cell sorting.
@@ -138,7 +179,9 @@ void OutputWriter::writeParticleRecords() {
 void OutputWriter::writeVtk() {
   const ParticleStore& P = sim_.particles();
   const std::size_t n = P.size();
-  VtkArray id{"id", 1, {}, {}}, radius{"radius", 1, {}, {}}, vel{"velocity", 3, {}, {}},
+  const bool rigid = sim_.rigidBodies();
+  // One glyph per sphere; for multi-sphere grains `id` is the body id.
+  VtkArray id{rigid ? "body_id" : "id", 1, {}, {}}, radius{"radius", 1, {}, {}}, vel{"velocity", 3, {}, {}},
       omega{"angular_velocity", 3, {}, {}}, force{"force", 3, {}, {}};
   for (std::size_t i = 0; i < n; ++i) {
     id.i64.push_back(P.id[i]);
@@ -146,13 +189,35 @@ void OutputWriter::writeVtk() {
     for (int a = 0; a < 3; ++a) {
       vel.f64.push_back(P.velocity[i][a]);
       omega.f64.push_back(P.omega[i][a]);
-      force.f64.push_back(P.force[i][a] - P.mass[i] * sim_.scenario().gravity[a]);  // contact force only
+      // Contact force only: spheres carry gravity in P.force, body elements do not.
+      force.f64.push_back(P.force[i][a] - (rigid ? 0.0 : P.mass[i] * sim_.scenario().gravity[a]));
     }
   }
   const std::string name = fmt::format("particles_{:06d}.vtp", frames_);
   writeFileAtomic(dir_ / "vtk" / name, vtkPoints(P.position, {id, radius, vel, omega, force}));
   particlesPvd_.add(sim_.time(), "vtk/" + name);
   writeFileAtomic(dir_ / "particles.pvd", particlesPvd_.str());
+  if (!rigid) return;
+  const BodyStore& B = sim_.bodies();
+  VtkArray bid{"id", 1, {}, {}}, bvel{"velocity", 3, {}, {}}, bomega{"angular_velocity", 3, {}, {}},
+      quat{"orientation", 4, {}, {}}, ax1{"axis_1", 3, {}, {}}, ax2{"axis_2", 3, {}, {}}, ax3{"axis_3", 3, {}, {}};
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    bid.i64.push_back(B.id[b]);
+    const Quat& q = B.orientation[b];
+    quat.f64.insert(quat.f64.end(), {q.w, q.x, q.y, q.z});
+    const Vec3 a1 = q.axis(0), a2 = q.axis(1), a3 = q.axis(2);
+    for (int a = 0; a < 3; ++a) {
+      bvel.f64.push_back(B.velocity[b][a]);
+      bomega.f64.push_back(B.omega[b][a]);
+      ax1.f64.push_back(a1[a]);
+      ax2.f64.push_back(a2[a]);
+      ax3.f64.push_back(a3[a]);
+    }
+  }
+  const std::string bname = fmt::format("bodies_{:06d}.vtp", frames_);
+  writeFileAtomic(dir_ / "vtk" / bname, vtkPoints(B.position, {bid, bvel, bomega, quat, ax1, ax2, ax3}));
+  bodiesPvd_.add(sim_.time(), "vtk/" + bname);
+  writeFileAtomic(dir_ / "bodies.pvd", bodiesPvd_.str());
 }
 
 void OutputWriter::flush() {

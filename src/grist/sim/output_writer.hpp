@@ -29,12 +29,13 @@ class OutputWriter {
  private:
   void writeVtk();
   void writeParticleRecords();
+  void writeBodyRecords();
   bool wants(const std::string& series) const;
   void removeStaleOutput();
 
   const Simulation& sim_;
   std::filesystem::path dir_;
-  PvdSeries particlesPvd_;
+  PvdSeries particlesPvd_, bodiesPvd_;
   std::map<std::string, std::unique_ptr<CsvTable>> tables_;
   std::string particlesLong_;  ///< the single particles.csv, when that layout is chosen
   int frames_ = 0;

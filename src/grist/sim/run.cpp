@@ -25,19 +25,33 @@ double plannedDuration(const Scenario& s) {
 nlohmann::json measure(const Simulation& sim) {
   nlohmann::json out = nlohmann::json::object();
   const Scenario& s = sim.scenario();
+  // Per-sphere weights: the overlap correction of multi-sphere grains (union
+  // volume / sum of its sphere volumes, 1 for plain spheres), and the density.
+  const ParticleStore& P = sim.particles();
+  std::vector<double> correction(P.size(), 1.0), density(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const ParticleTemplate& t = s.templates[P.templateId[i]];
+    correction[i] = t.overlapCorrection();
+    density[i] = correction[i] * t.density(s.materials[t.material]);
+  }
   for (const auto& m : s.measures) {
     nlohmann::json r;
     r["type"] = m.type;
     if (m.type == "packing_fraction") {
-      r["value"] = packingFraction(sim.particles(), *m.region);
+      r["value"] = packingFraction(P, *m.region, &correction);
       r["unit"] = "-";
+      r["region"] = {{"min", {m.region->min.x, m.region->min.y, m.region->min.z}},
+                     {"max", {m.region->max.x, m.region->max.y, m.region->max.z}}};
+    } else if (m.type == "bulk_density") {
+      r["value"] = weightedVolumeIn(P, *m.region, &density) / m.region->volume();
+      r["unit"] = "kg/m3";
       r["region"] = {{"min", {m.region->min.x, m.region->min.y, m.region->min.z}},
                      {"max", {m.region->max.x, m.region->max.y, m.region->max.z}}};
     } else if (m.type == "bed_height") {
       double dmax = 0;
-      for (const auto& t : s.templates) dmax = std::max(dmax, t.diameter.maxDiameter());
+      for (const auto& t : s.templates) dmax = std::max(dmax, t.maxElementDiameter());
       const double slice = m.slice > 0 ? m.slice : 0.25 * dmax;
-      const BedHeight b = bedHeight(sim.particles(), s.gravity, slice);
+      const BedHeight b = bedHeight(P, s.gravity, slice, &correction);
       r["value"] = b.height;
       r["unit"] = "m";
       r["slice"] = slice;
@@ -117,7 +131,8 @@ std::string Simulation::run() {
   results["steps"] = steps_;
   results["timestep"] = dt_;
   results["rayleigh_timestep"] = derived_.rayleighTime;
-  results["particles"] = particles_.size();
+  results["particles"] = rigid_ ? bodies_.size() : particles_.size();
+  if (rigid_) results["spheres"] = particles_.size();
   results["particles_removed"] = removed_;
   results["particle_particle_contacts"] = particleContacts();
   results["particle_wall_contacts"] = wallContacts();
@@ -126,6 +141,9 @@ std::string Simulation::run() {
   const Energies e = energies();
   results["energy"] = {{"kinetic_translational", e.translational}, {"kinetic_rotational", e.rotational},
                        {"potential", e.potential}};
+  if (rigid_)
+    results["energy"]["rotational_by_principal_axis"] = {e.rotationalByAxis.x, e.rotationalByAxis.y,
+                                                         e.rotationalByAxis.z};
   results["measurements"] = measure(*this);
   results["performance"] = {{"wall_seconds", wallSeconds},
                             {"particle_steps_per_second",

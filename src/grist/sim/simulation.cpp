@@ -56,7 +56,7 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
   double smallestMass = std::numeric_limits<double>::infinity(), smallestRadius = 0, eStar = 0;
   for (const auto& t : s.templates) {
     const Material& m = s.materials[t.material];
-    const double r = 0.5 * t.diameter.minDiameter();
+    const double r = 0.5 * t.minElementDiameter();
     tr = std::min(tr, rayleighTimestep(r, m.density, m.shearModulus, m.poissonRatio));
     const double mass = m.density * sphereVolume(r);
     if (mass < smallestMass) {
@@ -110,7 +110,8 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
         d.collisionTime, d.expectedSpeed));
   for (const auto& in : s.inserts) {
     const Material& m = s.materials[s.templates[in.particleTemplate].material];
-    const double meanMass = m.density * s.templates[in.particleTemplate].diameter.meanVolume();
+    const ParticleTemplate& tpl = s.templates[in.particleTemplate];
+    const double meanMass = tpl.density(m) * tpl.meanVolume();
     switch (in.mode) {
       case InsertSpec::Mode::Count:
         d.plannedParticles += in.count;
@@ -146,7 +147,10 @@ void Simulation::setup() {
 
   // Interaction range and domain.
   double dmax = 0;
-  for (const auto& t : scenario_.templates) dmax = std::max(dmax, t.diameter.maxDiameter());
+  for (const auto& t : scenario_.templates) {
+    dmax = std::max(dmax, t.maxElementDiameter());
+    if (t.isClump()) rigid_ = true;
+  }
   skin_ = scenario_.skinFraction * dmax;
   if (scenario_.domain) {
     domainLo_ = scenario_.domain->min;
@@ -162,13 +166,32 @@ void Simulation::setup() {
     domainLo_ = lo - margin;
     domainHi_ = hi + margin;
   }
-  grid_ = CellGrid(domainLo_, domainHi_, dmax + skin_);
+  // Cells: at least one interaction range wide, and not many more than the
+  // particles need (each rebuild touches every cell): a few cells per sphere
+  // expected, so a vast, sparsely filled domain gets coarser cells.
+  double expectedSpheres = 0;
+  for (const auto& in : scenario_.inserts) {
+    const ParticleTemplate& t = scenario_.templates[in.particleTemplate];
+    const double perBody = t.isClump() ? static_cast<double>(t.clump->shape.spheres.size()) : 1.0;
+    double bodies = static_cast<double>(in.count + static_cast<long long>(in.positions.size()));
+    const double meanMass = t.density(scenario_.materials[t.material]) * t.meanVolume();
+    if (in.mode == InsertSpec::Mode::Mass) bodies = in.mass / meanMass;
+    if (in.mode == InsertSpec::Mode::Rate) {
+      const double span = (in.stop > 0 ? in.stop - in.start : 10.0);
+      bodies = in.count > 0 ? static_cast<double>(in.count)
+                            : (in.rateIsMass ? in.rate * span / meanMass : in.rate * span);
+    }
+    expectedSpheres += bodies * perBody;
+  }
+  const double maxCells = std::clamp(8.0 * expectedSpheres, 32768.0, 16777216.0);
+  grid_ = CellGrid(domainLo_, domainHi_, dmax + skin_, static_cast<std::size_t>(maxCells));
   forceKernel_ = selectForceKernel(scenario_.contactModel);
 
   inserter_ = std::make_unique<Inserter>(*this);
   inserter_->insertDue(0.0);
   rebuild();
   computeForces();
+  if (rigid_) reduceToBodies();  // the first kick needs body forces too
   setupDone_ = true;
 }
 
@@ -178,13 +201,28 @@ void Simulation::rebuild() {
   // Drop particles that left the domain (counted, reported in results).
   std::vector<std::uint32_t> kept;
   kept.reserve(n);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Vec3& x = P.position[i];
-    if (x.x < domainLo_.x || x.y < domainLo_.y || x.z < domainLo_.z || x.x > domainHi_.x ||
-        x.y > domainHi_.y || x.z > domainHi_.z)
-      ++removed_;
-    else
-      kept.push_back(i);
+  auto outside = [&](const Vec3& x) {
+    return x.x < domainLo_.x || x.y < domainLo_.y || x.z < domainLo_.z || x.x > domainHi_.x ||
+           x.y > domainHi_.y || x.z > domainHi_.z;
+  };
+  if (rigid_) {
+    // A body leaves with all its spheres once its centre of mass is outside.
+    std::vector<std::uint8_t> keepBody(bodies_.size(), 1);
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      if (outside(bodies_.position[b])) {
+        keepBody[b] = 0;
+        ++removed_;
+      }
+    const std::vector<std::uint32_t> bodyMap = bodies_.compact(keepBody);
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (keepBody[P.body[i]]) {
+        P.body[i] = bodyMap[P.body[i]];
+        kept.push_back(i);
+      }
+  } else {
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (outside(P.position[i])) ++removed_;
+      else kept.push_back(i);
   }
   std::vector<std::uint32_t> cells(kept.size());
   for (std::size_t k = 0; k < kept.size(); ++k) cells[k] = grid_.cellOf(P.position[kept[k]]);
@@ -212,7 +250,9 @@ void Simulation::rebuild() {
         savedWall.push_back({oldToNew[i], wallContacts_.surface[k], wallContacts_.history[k]});
   P.permute(order);
   const std::uint32_t m = static_cast<std::uint32_t>(P.size());
-  buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, skin_, neighbors_);
+  buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, skin_, neighbors_,
+                    rigid_ ? P.body.data() : nullptr);
+  if (rigid_) indexBodyElements();
   restoreHistory(saved, oldToNew, neighbors_);
 
   // Wall candidates: surfaces within r + skin.
@@ -308,11 +348,17 @@ void Simulation::computeForces() { forceKernel_(*this); }
 
 void Simulation::step() {
   if (!setupDone_) setup();
-  firstHalf();
+  if (rigid_) firstHalfRigid();
+  else firstHalf();
   if (inserter_->insertDue(time_ + dt_)) needRebuild_ = true;
   if (needRebuild_) rebuild();
   computeForces();
-  secondHalf();
+  if (rigid_) {
+    reduceToBodies();
+    secondHalfRigid();
+  } else {
+    secondHalf();
+  }
   time_ += dt_;
   ++steps_;
 }
@@ -330,6 +376,7 @@ std::size_t Simulation::wallContacts() const {
 }
 
 Energies Simulation::energies() const {
+  if (rigid_) return bodyEnergies();
   const ParticleStore& P = particles_;
   Energies e;
   for (std::size_t i = 0; i < P.size(); ++i) {

@@ -12,6 +12,7 @@
 #include "grist/geometry/surface.hpp"
 #include "grist/neighbor/cell_grid.hpp"
 #include "grist/neighbor/neighbor_list.hpp"
+#include "grist/particles/body_store.hpp"
 #include "grist/particles/particle_store.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/force_loops.hpp"
@@ -47,6 +48,7 @@ struct RunOptions {
 
 struct Energies {
   double translational = 0, rotational = 0, potential = 0;
+  Vec3 rotationalByAxis;  ///< multi-sphere: rotational energy about principal axes 1, 2, 3 (ascending moment)
   double kinetic() const { return translational + rotational; }
 };
 
@@ -77,6 +79,12 @@ class Simulation {
   const DerivedNumbers& derived() const { return derived_; }
   ParticleStore& particles() { return particles_; }
   const ParticleStore& particles() const { return particles_; }
+  /// Rigid bodies: empty unless some template is a multi-sphere. Then
+  /// particles() holds their spheres (id = body id).
+  const BodyStore& bodies() const { return bodies_; }
+  bool rigidBodies() const { return rigid_; }
+  /// Index of the body with this id, or -1.
+  long long bodyIndexOf(std::int64_t id) const;
   double time() const { return time_; }
   double dt() const { return dt_; }
   long long steps() const { return steps_; }
@@ -113,11 +121,20 @@ class Simulation {
   void firstHalf();
   void secondHalf();
   void checkBlowUp();
+  // Multi-sphere bodies (sim/rigid_motion.cpp).
+  void firstHalfRigid();
+  void reduceToBodies();
+  void secondHalfRigid();
+  void placeElements(std::size_t firstElement);
+  void indexBodyElements();
+  Energies bodyEnergies() const;
 
   Scenario scenario_;
   RunOptions options_;
   DerivedNumbers derived_;
   ParticleStore particles_;
+  BodyStore bodies_;
+  bool rigid_ = false;  ///< some template is a multi-sphere: integrate bodies, not spheres
   std::vector<PairParams> pairs_;
   int materialCount_ = 0;
   std::vector<SurfaceRef> surfaces_;

@@ -1,0 +1,43 @@
+// Free rotation of a rigid body by the symplectic splitting of Dullweber,
+// Leimkuhler & McLachlan (1997), J. Chem. Phys. 107, 5840 ("DLM"): the
+// kinetic energy L_x^2/2I_x + L_y^2/2I_y + L_z^2/2I_z is split into its three
+// terms, each an exact rotation about one principal axis, composed
+// symmetrically (x/2, y/2, z, y/2, x/2). Second order, time reversible, and
+// the world angular momentum is conserved exactly (each sub-step rotates the
+// body-frame momentum and the orientation by the same angle); the energy
+// error stays bounded, O(dt^2), with no drift.
+#pragma once
+#include <cmath>
+
+#include "grist/core/quat.hpp"
+
+namespace grist {
+
+/// Rotate about principal axis a for time tau. lb: body-frame angular momentum.
+inline void rotateAboutPrincipal(int a, double tau, Quat& q, Vec3& lb, const Vec3& invI) {
+  const double phi = tau * lb[a] * invI[a];
+  const double c = std::cos(phi), s = std::sin(phi);
+  const int b = (a + 1) % 3, d = (a + 2) % 3;
+  // dL_body/dt = L_body x w: the momentum turns by -phi about the axis ...
+  const double lbb = lb[b], lbd = lb[d];
+  lb[b] = c * lbb + s * lbd;
+  lb[d] = -s * lbb + c * lbd;
+  // ... and the body by +phi: q <- q * (cos phi/2, sin phi/2 e_a)
+  Quat r{std::cos(0.5 * phi), 0, 0, 0};
+  const double sh = std::sin(0.5 * phi);
+  (a == 0 ? r.x : a == 1 ? r.y : r.z) = sh;
+  q = q * r;
+}
+
+/// Advance orientation q over dt under zero torque, with world angular momentum l.
+inline void freeRotation(Quat& q, const Vec3& l, const Vec3& invI, double dt) {
+  Vec3 lb = q.rotateInverse(l);
+  rotateAboutPrincipal(0, 0.5 * dt, q, lb, invI);
+  rotateAboutPrincipal(1, 0.5 * dt, q, lb, invI);
+  rotateAboutPrincipal(2, dt, q, lb, invI);
+  rotateAboutPrincipal(1, 0.5 * dt, q, lb, invI);
+  rotateAboutPrincipal(0, 0.5 * dt, q, lb, invI);
+  q = q.normalized();
+}
+
+}  // namespace grist

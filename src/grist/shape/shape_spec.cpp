@@ -1,0 +1,157 @@
+#include "grist/shape/shape_spec.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "grist/core/constants.hpp"
+#include "grist/core/error.hpp"
+
+namespace grist {
+
+namespace {
+
+std::string num(double v) { return fmt::format("{}", v); }
+
+/// Run a builder; its errors name a parameter, which is reported where that
+/// key stands under `node`.
+template <class F>
+ClumpShape build(const YamlReader& node, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    if (!e.where().file.empty()) throw;
+    throw Error(node.locationOf(e.where().key), e.expected(), e.found());
+  }
+}
+
+int oddCount(const YamlReader& node) {
+  const YamlReader c = node.child("spheres");
+  const long long n = c.asInteger();
+  if (n < 3 || n % 2 == 0 || n > 100001)
+    c.fail("an odd number of spheres >= 3 (a central sphere and one at each tip)", fmt::format("{}", n));
+  return static_cast<int>(n);
+}
+
+ClumpShape parseList(const YamlReader& list) {
+  if (!list.isSequence() || list.node().size() == 0)
+    list.fail("a non-empty list of spheres [x, y, z, r] in metres", YamlReader::describe(list.node()));
+  std::vector<SphereElement> spheres;
+  for (const YamlReader& it : list.items()) {
+    if (!it.isSequence() || it.node().size() != 4)
+      it.fail("a sphere [x, y, z, r] (4 numbers in metres)", YamlReader::describe(it.node()));
+    const YamlReader r = it.item(3);
+    const double radius = r.asNumber();
+    if (!(radius > 0)) r.fail("a positive radius in metres", num(radius));
+    spheres.push_back({{it.item(0).asNumber(), it.item(1).asNumber(), it.item(2).asNumber()}, radius});
+  }
+  return build(list, [&] { return normalizedClump(std::move(spheres)); });
+}
+
+void parseAxisymmetric(const YamlReader& a, ClumpTemplateSpec& spec) {
+  a.requireMap("the axisymmetric grain {length, aspect_ratio or diameter, spheres, exponent}");
+  a.finish({"length", "aspect_ratio", "diameter", "spheres", "exponent"});
+  const SizeDistribution length = SizeDistribution::parse(a.child("length"));
+  const bool byRatio = a.has("aspect_ratio"), byDiameter = a.has("diameter");
+  if (byRatio && byDiameter)
+    a.failKey("diameter", "either aspect_ratio or diameter", "both aspect_ratio and diameter");
+  if (!byRatio && !byDiameter) a.fail("aspect_ratio (length / diameter) or diameter", "neither of them");
+  const int count = oddCount(a);
+  const double exponent = a.positive("exponent", 2.0);
+  if (exponent < 2) a.child("exponent").fail("an exponent >= 2 (below 2 the tips are cusps)", num(exponent));
+  const double L = length.meanDiameter();
+  double d;
+  if (byRatio) {
+    const double s = a.positive("aspect_ratio");
+    if (!(s > 1)) a.child("aspect_ratio").fail("an aspect ratio length / diameter > 1", num(s));
+    d = L / s;
+  } else {
+    if (length.kind() != SizeDistribution::Kind::Fixed)
+      a.child("length").fail("a fixed length when diameter is given (sizes scale the whole grain: give "
+                             "aspect_ratio with a size distribution)",
+                             length.describe());
+    d = a.positive("diameter");
+    if (!(d < L)) a.child("diameter").fail(fmt::format("a diameter below the length {} m", num(L)), num(d));
+  }
+  spec.shape = build(a, [&] { return axisymmetricClump(L, d, count, exponent); });
+  spec.size = length;
+}
+
+void parseTriaxial(const YamlReader& t, ClumpTemplateSpec& spec) {
+  t.requireMap("the triaxial grain {length, width, height, spheres}");
+  t.finish({"length", "width", "height", "spheres"});
+  const SizeDistribution length = SizeDistribution::parse(t.child("length"));
+  const double L = length.meanDiameter(), W = t.positive("width"), H = t.positive("height");
+  if (W > L)
+    t.child("width").fail(fmt::format("a width <= length = {} m (length >= width >= height)", num(L)), num(W));
+  if (H > W || !(H < L))
+    t.child("height").fail(fmt::format("a height <= width = {} m and below the length", num(W)), num(H));
+  const int count = oddCount(t);
+  spec.shape = build(t, [&] { return triaxialClump(L, W, H, count); });
+  spec.size = length;
+}
+
+void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
+  s.requireMap("the STL grain {file, scale, spheres, min_radius, fidelity}");
+  s.finish({"file", "scale", "spheres", "min_radius", "fidelity"});
+  std::filesystem::path path = s.string("file");
+  if (path.is_relative()) path = std::filesystem::path(s.file()).parent_path() / path;
+  const double scale = s.positive("scale", 1.0);
+  const YamlReader countNode = s.child("spheres");
+  const long long count = countNode.asInteger();
+  if (count < 1 || count > 100000) countNode.fail("a number of spheres in 1..100000", fmt::format("{}", count));
+  const YamlReader minNode = s.child("min_radius");
+  const double minRadius = minNode.asNumber();
+  if (!(minRadius >= 0)) minNode.fail("a minimum sphere radius >= 0 in metres", num(minRadius));
+  const double fidelity = s.number("fidelity", 0.5);
+  if (!(fidelity >= 0 && fidelity <= 1)) s.child("fidelity").fail("a fidelity in [0, 1]", num(fidelity));
+  TriangleMesh mesh;
+  try {
+    mesh = readStl(path.string(), scale);
+  } catch (const Error& e) {
+    throw Error(s.locationOf("file"), "a readable, valid STL file", e.what());
+  }
+  spec.shape = build(s, [&] { return stlClump(mesh, static_cast<int>(count), minRadius, fidelity); });
+  spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
+}
+
+}  // namespace
+
+double ClumpTemplateSpec::meanVolume() const {
+  const double meanCube = size.meanVolume() * 6.0 / kPi;  // E[size^3]
+  return shape.properties.volume * meanCube / std::pow(shape.referenceSize, 3);
+}
+
+double ClumpTemplateSpec::derivedDensity() const { return grainMass / meanVolume(); }
+
+ClumpTemplateSpec parseMultisphere(const YamlReader& templ) {
+  static const std::vector<std::string> kKinds = {"spheres", "axisymmetric", "triaxial", "stl"};
+  std::vector<std::string> present;
+  for (const auto& k : kKinds)
+    if (templ.has(k)) present.push_back(k);
+  if (present.empty())
+    templ.fail("a multisphere shape: one of the keys spheres, axisymmetric, triaxial, stl", "none of them");
+  if (present.size() > 1)
+    templ.failKey(present[1], "exactly one of spheres, axisymmetric, triaxial, stl",
+                  fmt::format("both '{}' and '{}'", present[0], present[1]));
+  ClumpTemplateSpec spec;
+  const std::string& kind = present[0];
+  if (kind == "spheres") {
+    spec.shape = parseList(templ.child("spheres"));
+    spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
+  } else if (kind == "axisymmetric") {
+    parseAxisymmetric(templ.child("axisymmetric"), spec);
+  } else if (kind == "triaxial") {
+    parseTriaxial(templ.child("triaxial"), spec);
+  } else {
+    parseStl(templ.child("stl"), spec);
+  }
+  if (templ.has("grain_mass")) {
+    spec.densityFromGrainMass = true;
+    spec.grainMass = templ.positive("grain_mass");
+  }
+  return spec;
+}
+
+}  // namespace grist
