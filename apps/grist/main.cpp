@@ -24,9 +24,18 @@ int check(const std::string& file) {
              grist::toString(s.contactModel.normal), grist::toString(s.contactModel.tangential),
              grist::toString(s.contactModel.rolling),
              s.contactModel.damping == grist::DampingMapping::Exact ? "exact" : "tsuji");
-  for (const auto& t : s.templates)
-    fmt::print("template        {}: sphere, diameter {}, material {}\n", t.name, t.diameter.describe(),
-               s.materials[t.material].name);
+  for (const auto& t : s.templates) {
+    const grist::Material& m = s.materials[t.material];
+    if (!t.isClump()) {
+      fmt::print("template        {}: sphere, diameter {}, material {}\n", t.name, t.diameter.describe(), m.name);
+      continue;
+    }
+    const auto& c = *t.clump;
+    fmt::print("template        {}: multisphere, {} spheres ({}), size {}, material {}\n", t.name,
+               c.shape.spheres.size(), c.shape.description, c.size.describe(), m.name);
+    fmt::print("                mean grain volume {:.4g} m3, density {:.4g} kg/m3, mean mass {:.4g} kg\n",
+               t.meanVolume(), t.density(m), t.meanVolume() * t.density(m));
+  }
   fmt::print("walls           {}\n", s.walls.size());
   fmt::print("particles       {} planned ({:.4g} kg) at start\n", d.plannedParticles, d.plannedMass);
   fmt::print("rayleigh step   {:.4g} s\n", d.rayleighTime);

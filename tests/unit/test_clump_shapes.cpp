@@ -141,11 +141,21 @@ void writeBinary(const std::string& path, const std::vector<Tri>& t, const std::
   }
 }
 
+fs::path tempDir() { return fs::temp_directory_path() / ("grist_shape_test_" + std::to_string(::getpid())); }
+
 std::string tempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("grist_shape_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
+  fs::create_directories(tempDir());
+  return (tempDir() / name).string();
 }
+
+// Remove the files written by the tests when they are done.
+struct TempCleanup : testing::Environment {
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(tempDir(), ec);
+  }
+};
+[[maybe_unused]] testing::Environment* const kCleanup = testing::AddGlobalTestEnvironment(new TempCleanup);
 
 Error expectError(const std::function<void()>& f) {
   try {
