@@ -34,6 +34,8 @@ add_library(grist_lib STATIC
   sim/output_writer.cpp
   sim/run.cpp
   sim/rigid_motion.cpp
+  sim/wall_state.cpp
+  sim/wall_runtime.cpp
 )
 target_include_directories(grist_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grist_lib

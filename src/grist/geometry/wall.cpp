@@ -1,5 +1,7 @@
 #include "grist/geometry/wall.hpp"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -69,8 +71,29 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
   node.requireMap("a wall description");
   Wall w;
   w.name = name;
-  w.type = node.choice("type", {"plane", "box", "cylinder", "cone", "disc"});
+  w.type = node.choice("type", {"plane", "box", "cylinder", "cone", "disc", "mesh"});
   w.materialName = node.string("material");
+  if (auto m = node.optionalChild("motion")) w.motion = WallMotion::parse(*m);
+  w.motionStage = node.string("motion_stage", "");
+  if (auto d = node.optionalChild("driven")) {
+    if (!w.motion.isStatic())
+      d->fail("either a kinematic 'motion' or 'driven', not both", "both on this wall");
+    Wall::Driven dr;
+    dr.axis = direction(*d, "axis");
+    dr.mass = d->positive("mass");
+    dr.externalForce = d->number("force", 0.0);
+    dr.gravity = d->boolean("gravity", true);
+    dr.maxSpeed = d->nonNegative("max_speed", 0.0);
+    if (d->has("target_force")) {
+      dr.servo = true;
+      dr.targetForce = d->number("target_force");
+      dr.servoGain = d->positive("servo_gain");
+      if (!(dr.maxSpeed > 0))
+        d->failKey("max_speed", "a positive speed cap for a servo-controlled wall", "none");
+    }
+    d->finish();
+    w.driven = dr;
+  }
 
   if (w.type == "plane") {
     const Vec3 p = node.vec3("point");
@@ -100,6 +123,25 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
     if (rb == 0 && rt == 0)
       node.failKey("radius_top", "radius_base or radius_top greater than 0", "both 0");
     parseAxisymmetric(node, w, rb, rt, node.positive("length"));
+  } else if (w.type == "mesh") {
+    const YamlReader f = node.child("file");
+    std::filesystem::path file = f.asString();
+    // Relative paths are relative to the scenario file.
+    if (file.is_relative()) file = std::filesystem::path(node.file()).parent_path() / file;
+    TriangleMesh mesh = readStl(file.string(), node.positive("scale", 1.0));
+    if (auto r = node.optionalChild("rotate")) {
+      const Quat q = Quat::fromAxisAngle(direction(*r, "axis"), r->number("angle"));
+      r->finish();
+      for (auto& v : mesh.vertices) v = q.rotate(v);
+    }
+    const Vec3 shift = node.vec3("translate", {});
+    for (auto& v : mesh.vertices) v += shift;
+    w.boundsMin = w.boundsMax = mesh.vertices.front();
+    for (const auto& v : mesh.vertices) {
+      w.boundsMin = cwiseMin(w.boundsMin, v);
+      w.boundsMax = cwiseMax(w.boundsMax, v);
+    }
+    w.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
   } else {  // disc
     const Vec3 c = node.vec3("centre");
     const Vec3 n = direction(node, "normal");
@@ -198,6 +240,11 @@ std::vector<Triangle> tessellate(const Wall& w, const Vec3& domainMin, const Vec
   const bool box = w.type == "box";
   const Vec3 lo = box ? w.boundsMin : domainMin, hi = box ? w.boundsMax : domainMax;
   std::vector<Triangle> out;
+  if (w.mesh) {
+    for (const auto& t : w.mesh->triangles)
+      out.push_back({w.mesh->vertices[t[0]], w.mesh->vertices[t[1]], w.mesh->vertices[t[2]]});
+    return out;
+  }
   for (const Surface& s : w.surfaces) {
     Vec3 u, v;
     if (const auto* p = std::get_if<PlaneSurface>(&s)) {

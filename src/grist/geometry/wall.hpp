@@ -3,10 +3,14 @@
 // surfaces flat (no per-wall virtual dispatch) so contact detection can loop
 // over them directly.
 #pragma once
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "grist/core/vec3.hpp"
+#include "grist/geometry/motion.hpp"
+#include "grist/geometry/stl_reader.hpp"
 #include "grist/geometry/surface.hpp"
 #include "grist/scenario/yaml_reader.hpp"
 
@@ -22,8 +26,29 @@ struct Wall {
   /// (planes are infinite, so callers must not cull them by these bounds).
   Vec3 boundsMin, boundsMax;
 
-  // Room for wall motion in a later issue: walls are static for now.
-  Vec3 velocityAt(const Vec3&) const { return {}; }
+  /// Triangle mesh of a `mesh` wall (surfaces is empty then), in the
+  /// reference frame.
+  std::shared_ptr<const TriangleMesh> mesh;
+
+  /// Kinematic motion of the whole wall (none = static).
+  WallMotion motion = WallMotion::none();
+  /// The stage whose start the motion's times count from ("" = t = 0).
+  std::string motionStage;
+
+  /// A wall moved by forces along one axis (seed 001: a piston of 100 kg).
+  struct Driven {
+    Vec3 axis;                 ///< unit direction of travel
+    double mass = 0;           ///< kg
+    double externalForce = 0;  ///< N along the axis
+    bool gravity = true;       ///< weight m g acts along the axis
+    double maxSpeed = 0;       ///< m/s, 0 = no cap
+    bool servo = false;        ///< speed from the force error instead of Newton's law
+    double targetForce = 0;    ///< N the particles push back with, servo only
+    double servoGain = 0;      ///< m/s per N, servo only
+  };
+  std::optional<Driven> driven;
+
+  bool isMoving() const { return !motion.isStatic() || driven.has_value(); }
 };
 
 /// Read one wall; `node` is the mapping under walls.<name>. Throws

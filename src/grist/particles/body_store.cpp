@@ -21,6 +21,7 @@ std::size_t BodyStore::add(std::int64_t bid, int templ, double m, const Vec3& pr
   omega.push_back(w);
   force.push_back({});
   torque.push_back({});
+  touched.push_back(0);
   return id.size() - 1;
 }
 
@@ -65,6 +66,7 @@ std::vector<std::uint32_t> BodyStore::compact(const std::vector<std::uint8_t>& k
   keepOnly(omega, keep);
   keepOnly(force, keep);
   keepOnly(torque, keep);
+  keepOnly(touched, keep);
   return map;
 }
 

@@ -21,6 +21,7 @@ struct BodyStore {
   std::vector<Vec3> angularMomentum;      ///< world frame
   std::vector<Vec3> omega;                ///< world frame, derived from the above
   std::vector<Vec3> force, torque;        ///< about the centre of mass, world
+  std::vector<std::uint64_t> touched;     ///< bit w: has touched wall w
   /// Elements of each body in the current element order (CSR), rebuilt when elements are re-sorted.
   std::vector<std::uint32_t> elementStart, elements;
 

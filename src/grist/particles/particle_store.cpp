@@ -20,6 +20,7 @@ std::size_t ParticleStore::add(std::int64_t pid, int templ, int mat, double r, d
   omega.push_back(w);
   force.push_back({});
   torque.push_back({});
+  touched.push_back(0);
   return id.size() - 1;
 }
 
@@ -39,6 +40,7 @@ std::size_t ParticleStore::addElement(std::int64_t bodyId, int templ, int mat, d
   omega.push_back({});
   force.push_back({});
   torque.push_back({});
+  touched.push_back(0);
   body.push_back(bodyIndex);
   offset.push_back(offsetInBody);
   return id.size() - 1;
@@ -74,6 +76,10 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
   if (!body.empty()) {
     std::vector<std::uint32_t> sb;
     applyOrder(body, order, sb);
+  }
+  {
+    std::vector<std::uint64_t> st;
+    applyOrder(touched, order, st);
   }
   std::vector<Vec3> s;
   if (!offset.empty()) applyOrder(offset, order, s);

@@ -15,6 +15,7 @@ struct ParticleStore {
   std::vector<int> material;
   std::vector<double> radius, mass, invMass, inertia, invInertia;
   std::vector<Vec3> position, velocity, omega, force, torque;
+  std::vector<std::uint64_t> touched;  ///< bit w: has touched wall w (spheres; bodies keep their own)
   // Multi-sphere runs only (empty otherwise): the owning body and the
   // element's centre in the body's principal frame.
   std::vector<std::uint32_t> body;

@@ -7,6 +7,8 @@
 #include "grist/core/parallel.hpp"
 #include "grist/sim/force_loops.hpp"
 
+#include <algorithm>
+
 #include "grist/contact/contact_kernel.hpp"
 #include "grist/sim/simulation.hpp"
 
@@ -111,38 +113,83 @@ struct ForceLoops {
       }
       std::uint32_t touching = 0;
       const double ri = P.radius[i], mi = P.mass[i], Ii = P.inertia[i];
-      for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
-        const SurfaceRef& s = sim.surfaces_[W.surface[k]];
-        ContactHistory& h = W.history[k];
-        SurfaceHit hit;
-        if (!closestPoint(s.surface, P.position[i], ri, hit) || hit.distance >= ri) {
-          if (!h.empty()) h = ContactHistory{};
-          W.force[k] = Vec3{};
-          continue;
-        }
+      const Vec3 xi = pos[i];
+      // One wall contact in world coordinates, with its own history slot k.
+      auto wallContact = [&](std::uint32_t k, const SurfaceHit& hit, const SurfaceRef& s, const WallState& ws) {
         ++touching;
         ContactGeometry cg;
         cg.normal = hit.normal;
         cg.overlap = ri - hit.distance;
         const double ci = ri - 0.5 * cg.overlap;
         const Vec3 wi = P.omega[i];
-        const Vec3 vwall = sim.scenario_.walls[s.wall].velocityAt(hit.point);
-        const Vec3 vrel = P.velocity[i] - vwall - cross(wi * ci, cg.normal);
+        const Vec3 vrel = P.velocity[i] - wallVelocityAt(ws, hit.point) - cross(wi * ci, cg.normal);
         const double vn = dot(vrel, cg.normal);
         cg.overlapRate = -vn;
         cg.tangentialVelocity = vrel - cg.normal * vn;
-        cg.relativeOmega = wi;
+        cg.relativeOmega = wi - ws.velocity.angular;
         cg.radius = ri;
         cg.rollingRadius = ri;
         cg.mass = mi;
         cg.rollingInertia = Ii + mi * ri * ri;
         cg.spinInertia = Ii;
         cg.dt = dt;
-        const ContactResult res = evaluateContact<N, T, R>(cg, pairs[P.material[i] * nm + s.material], h);
+        const ContactResult res = evaluateContact<N, T, R>(cg, pairs[P.material[i] * nm + s.material], W.history[k]);
         const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
         W.force[k] = fw;
+        W.point[k] = hit.point;
         f += fw;
         t += cross(cg.normal, res.tangentialForce) * (-ci) + res.rollingTorque;
+      };
+      auto noContact = [&](std::uint32_t k) {
+        if (!W.history[k].empty()) W.history[k] = ContactHistory{};
+        W.force[k] = Vec3{};
+      };
+      for (std::uint32_t k = W.start[i]; k < W.start[i + 1];) {
+        const SurfaceRef& s = sim.surfaces_[W.surface[k]];
+        const WallState& ws = sim.walls_[s.wall];
+        if (!s.mesh) {
+          SurfaceHit hit;
+          if (wallSurfaceHit(s, ws, xi, ri, hit) && hit.distance < ri) wallContact(k, hit, s, ws);
+          else noContact(k);
+          ++k;
+          continue;
+        }
+        // A mesh: its candidate triangles form one run, sorted by triangle.
+        std::uint32_t end = k;
+        while (end < W.start[i + 1] && W.surface[end] == W.surface[k]) ++end;
+        thread_local std::vector<MeshHit> hits;
+        thread_local std::vector<std::uint8_t> hitSlot;
+        s.mesh->closestOnTriangles(W.triangle.data() + k, end - k, ws.moving ? ws.pose.applyInverse(xi) : xi, ri,
+                                   hits);
+        hitSlot.assign(end - k, 0);
+        for (const MeshHit& mh : hits)
+          if (mh.distance < ri) {
+            const auto it = std::lower_bound(W.triangle.begin() + k, W.triangle.begin() + end, mh.triangle);
+            hitSlot[static_cast<std::size_t>(it - W.triangle.begin()) - k] = 1;
+          }
+        for (const MeshHit& mh : hits) {
+          if (!(mh.distance < ri)) continue;
+          const auto j = static_cast<std::uint32_t>(
+              std::lower_bound(W.triangle.begin() + k, W.triangle.begin() + end, mh.triangle) - W.triangle.begin());
+          // Hand-over: a contact that moved onto this triangle from a
+          // neighbour keeps its history (tangential spring, rolling spring).
+          if (W.history[j].empty())
+            for (std::uint32_t q = k; q < end; ++q)
+              if (!hitSlot[q - k] && !W.history[q].empty() && s.mesh->adjacent(W.triangle[q], mh.triangle)) {
+                W.history[j] = W.history[q];
+                W.history[q] = ContactHistory{};
+                break;
+              }
+          SurfaceHit hit{mh.distance, mh.normal, mh.point};
+          if (ws.moving) {
+            hit.point = ws.pose.apply(hit.point);
+            hit.normal = ws.pose.applyToDirection(hit.normal);
+          }
+          wallContact(j, hit, s, ws);
+        }
+        for (std::uint32_t q = k; q < end; ++q)
+          if (!hitSlot[q - k]) noContact(q);
+        k = end;
       }
       sim.wallContactsOf_[i] = touching;
       P.force[i] = f;

@@ -71,10 +71,7 @@ bool Inserter::overlapsAnything(const Vec3& c, double r) const {
           if (norm2(c - P.position[j]) < rr * rr) return true;
         }
       }
-  SurfaceHit hit;
-  for (const auto& s : sim_.surfaces())
-    if (closestPoint(s.surface, c, r, hit) && hit.distance < r) return true;
-  return false;
+  return sim_.touchesWall(c, r);
 }
 
 Quat Inserter::orientationFor(const InsertSpec& in, State& st) {

@@ -44,7 +44,8 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   if (wants("walls")) {
     std::vector<std::string> cols = {"time"};
     for (const auto& w : s.walls)
-      for (const char* c : {"fx", "fy", "fz"}) cols.push_back(w.name + "_" + c);
+      for (const char* c : {"fx", "fy", "fz", "torque_axis", "power", "work", "mass_processed"})
+        cols.push_back(w.name + "_" + c);
     tables_["walls"] = std::make_unique<CsvTable>(cols);
   }
   if (wants("particles")) {
@@ -112,8 +113,10 @@ void OutputWriter::frame() {
   if (auto it = tables_.find("walls"); it != tables_.end()) {
     std::vector<double> row = {t};
     for (std::size_t w = 0; w < s.walls.size(); ++w) {
-      const Vec3 f = sim_.wallForce(static_cast<int>(w));
-      row.insert(row.end(), {f.x, f.y, f.z});
+      const WallState& ws = sim_.wallState(static_cast<int>(w));
+      const Vec3& f = ws.force;
+      const double tAxis = dot(ws.torque, sim_.wallAxis(static_cast<int>(w)));
+      row.insert(row.end(), {f.x, f.y, f.z, tAxis, ws.power, ws.work, ws.massProcessed});
     }
     it->second->addRow(row);
   }

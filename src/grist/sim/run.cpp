@@ -90,6 +90,7 @@ std::string Simulation::run() {
   nlohmann::json stagesJson = nlohmann::json::array();
   for (const auto& st : scenario_.stages) {
     const double t0 = time_;
+    beginStage(st.name);
     bool armed = false;
     std::string reason;
     for (;;) {
@@ -145,6 +146,21 @@ std::string Simulation::run() {
     results["energy"]["rotational_by_principal_axis"] = {e.rotationalByAxis.x, e.rotationalByAxis.y,
                                                          e.rotationalByAxis.z};
   results["measurements"] = measure(*this);
+  nlohmann::json wallsJson = nlohmann::json::object();
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const WallState& ws = walls_[w];
+    const double tAxis = dot(ws.torque, wallAxis(static_cast<int>(w)));
+    nlohmann::json j = {{"force", {ws.force.x, ws.force.y, ws.force.z}},
+                        {"torque_about_axis", tAxis},
+                        {"power", ws.power},
+                        {"work", ws.work},
+                        {"mass_processed", ws.massProcessed}};
+    // Specific energy, kWh per tonne: J/kg / 3600 (seed 002 reports 3.63-6.76 kWh/t).
+    if (ws.massProcessed > 0) j["specific_energy_kwh_per_t"] = ws.work / ws.massProcessed / 3600.0;
+    if (scenario_.walls[w].driven) j["travel"] = ws.travel, j["speed"] = ws.speed;
+    wallsJson[scenario_.walls[w].name] = j;
+  }
+  results["walls"] = wallsJson;
   results["performance"] = {{"wall_seconds", wallSeconds},
                             {"particle_steps_per_second",
                              wallSeconds > 0 ? static_cast<double>(particles_.size()) * steps_ / wallSeconds : 0.0}};

@@ -142,8 +142,6 @@ void Simulation::setup() {
       if (const Interaction* in = scenario_.interaction(a, b))
         pairs_[a * materialCount_ + b] =
             derivePairParams(scenario_.materials[a], scenario_.materials[b], *in, scenario_.contactModel);
-  for (int w = 0; w < static_cast<int>(scenario_.walls.size()); ++w)
-    for (const auto& s : scenario_.walls[w].surfaces) surfaces_.push_back({s, w, scenario_.walls[w].material});
 
   // Interaction range and domain.
   double dmax = 0;
@@ -152,6 +150,20 @@ void Simulation::setup() {
     if (t.isClump()) rigid_ = true;
   }
   skin_ = scenario_.skinFraction * dmax;
+  walls_.assign(scenario_.walls.size(), WallState{});
+  for (int w = 0; w < static_cast<int>(scenario_.walls.size()); ++w) {
+    const Wall& wall = scenario_.walls[w];
+    if (wall.mesh) {
+      // Triangles binned in cells of a few particle diameters.
+      meshes_.push_back(std::make_unique<MeshIndex>(*wall.mesh, 4 * dmax));
+      surfaces_.push_back({PlaneSurface{}, w, wall.material, meshes_.back().get()});
+    }
+    for (const auto& s : wall.surfaces) surfaces_.push_back({s, w, wall.material, nullptr});
+    if (wall.isMoving()) movingWalls_ = true;
+    walls_[w].moving = wall.isMoving();
+    if (wall.motionStage.empty()) walls_[w].stageStart = 0;
+  }
+  moveWalls(0.0);
   if (scenario_.domain) {
     domainLo_ = scenario_.domain->min;
     domainHi_ = scenario_.domain->max;
@@ -191,7 +203,10 @@ void Simulation::setup() {
   inserter_->insertDue(0.0);
   rebuild();
   computeForces();
+  accountWalls();
+  for (auto& w : walls_) w.work = 0;  // no work before the first step
   if (rigid_) reduceToBodies();  // the first kick needs body forces too
+  driveWallsSecondHalf();        // force on driven walls for their first kick
   setupDone_ = true;
 }
 
@@ -239,15 +254,6 @@ void Simulation::rebuild() {
 
   // Detach contact histories, reorder the particles, rebuild, re-attach.
   const std::vector<HistoryRecord> saved = collectHistory(neighbors_);
-  struct WallRecord {
-    std::uint32_t particle, surface;
-    ContactHistory h;
-  };
-  std::vector<WallRecord> savedWall;
-  for (std::uint32_t i = 0; i + 1 < wallContacts_.start.size(); ++i)
-    for (std::uint32_t k = wallContacts_.start[i]; k < wallContacts_.start[i + 1]; ++k)
-      if (!wallContacts_.history[k].empty() && oldToNew[i] != kGone)
-        savedWall.push_back({oldToNew[i], wallContacts_.surface[k], wallContacts_.history[k]});
   P.permute(order);
   const std::uint32_t m = static_cast<std::uint32_t>(P.size());
   buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, skin_, neighbors_,
@@ -255,33 +261,7 @@ void Simulation::rebuild() {
   if (rigid_) indexBodyElements();
   restoreHistory(saved, oldToNew, neighbors_);
 
-  // Wall candidates: surfaces within r + skin.
-  WallContactList& W = wallContacts_;
-  std::vector<std::uint32_t> count(m + 1, 0);
-  const std::uint32_t ns = static_cast<std::uint32_t>(surfaces_.size());
-#pragma omp parallel for schedule(static) if (worthThreads(m))
-  for (std::uint32_t i = 0; i < m; ++i) {
-    std::uint32_t c = 0;
-    SurfaceHit hit;
-    for (std::uint32_t s = 0; s < ns; ++s)
-      if (closestPoint(surfaces_[s].surface, P.position[i], P.radius[i] + skin_, hit)) ++c;
-    count[i + 1] = c;
-  }
-  W.start.assign(m + 1, 0);
-  for (std::uint32_t i = 0; i < m; ++i) W.start[i + 1] = W.start[i] + count[i + 1];
-  W.surface.resize(W.start[m]);
-#pragma omp parallel for schedule(static) if (worthThreads(m))
-  for (std::uint32_t i = 0; i < m; ++i) {
-    std::uint32_t k = W.start[i];
-    SurfaceHit hit;
-    for (std::uint32_t s = 0; s < ns; ++s)
-      if (closestPoint(surfaces_[s].surface, P.position[i], P.radius[i] + skin_, hit)) W.surface[k++] = s;
-  }
-  W.history.assign(W.surface.size(), ContactHistory{});
-  W.force.assign(W.surface.size(), Vec3{});
-  for (const auto& r : savedWall)
-    for (std::uint32_t k = W.start[r.particle]; k < W.start[r.particle + 1]; ++k)
-      if (W.surface[k] == r.surface) W.history[k] = r.h;
+  buildWallCandidates(&oldToNew);
 
   positionAtBuild_ = P.position;
   pairContactsOf_.assign(m, 0);
@@ -350,15 +330,30 @@ void Simulation::step() {
   if (!setupDone_) setup();
   if (rigid_) firstHalfRigid();
   else firstHalf();
+  if (movingWalls_) {
+    driveWallsFirstHalf();
+    moveWalls(time_ + dt_);
+    if (!needRebuild_) {
+      // A wall that moved half the skin since its candidates were built
+      // needs new ones; the particle list can stay.
+      for (const auto& w : walls_)
+        if (w.moving && wallDisplacementSinceBuild(w, domainLo_, domainHi_) > 0.5 * skin_) {
+          buildWallCandidates(nullptr);
+          break;
+        }
+    }
+  }
   if (inserter_->insertDue(time_ + dt_)) needRebuild_ = true;
   if (needRebuild_) rebuild();
   computeForces();
+  accountWalls();
   if (rigid_) {
     reduceToBodies();
     secondHalfRigid();
   } else {
     secondHalf();
   }
+  if (movingWalls_) driveWallsSecondHalf();
   time_ += dt_;
   ++steps_;
 }
@@ -387,12 +382,6 @@ Energies Simulation::energies() const {
   return e;
 }
 
-Vec3 Simulation::wallForce(int w) const {
-  Vec3 f;
-  for (std::size_t k = 0; k < wallContacts_.surface.size(); ++k)
-    if (surfaces_[wallContacts_.surface[k]].wall == w) f -= wallContacts_.force[k];
-  return f;
-}
 
 long long Simulation::indexOf(std::int64_t id) const {
   for (std::size_t i = 0; i < particles_.size(); ++i)

@@ -16,25 +16,24 @@
 #include "grist/particles/particle_store.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/force_loops.hpp"
+#include "grist/sim/wall_state.hpp"
 
 namespace grist {
 
 class Inserter;
 class OutputWriter;
 
-/// One wall surface in the flat list the contact loop walks.
-struct SurfaceRef {
-  Surface surface;
-  int wall = -1;
-  int material = -1;
-};
-
-/// Candidate (particle, surface) contacts, CSR by particle, rebuilt with the neighbour list.
+/// Candidate (particle, surface) contacts, CSR by particle, rebuilt with the
+/// neighbour list and whenever a moving wall has moved by half the skin.
+/// For a mesh wall each candidate is one triangle.
 struct WallContactList {
+  static constexpr std::uint32_t kNoTriangle = 0xffffffffu;
   std::vector<std::uint32_t> start;
   std::vector<std::uint32_t> surface;
+  std::vector<std::uint32_t> triangle;
   std::vector<ContactHistory> history;
   std::vector<Vec3> force;  ///< on the particle, this step
+  std::vector<Vec3> point;  ///< contact point, this step
 };
 
 struct RunOptions {
@@ -96,7 +95,14 @@ class Simulation {
   Energies energies() const;
   double kineticEnergy() const { return kinetic_; }
   /// Total force the particles exert on wall w (N).
-  Vec3 wallForce(int w) const;
+  Vec3 wallForce(int w) const { return walls_[w].force; }
+  const WallState& wallState(int w) const { return walls_[w]; }
+  /// Unit axis of the wall's motion (rotation axis, or the driven axis); zero for a static wall.
+  Vec3 wallAxis(int w) const;
+  /// Whether a sphere (c, r) overlaps any wall in its current pose.
+  bool touchesWall(const Vec3& c, double r) const;
+  /// Start of stage k (called by the stage runner): motions tied to it begin.
+  void beginStage(const std::string& name);
   long long removedParticles() const { return removed_; }
   /// Index of the particle with this id, or -1.
   long long indexOf(std::int64_t id) const;
@@ -117,6 +123,15 @@ class Simulation {
   friend class Inserter;
   friend struct ForceLoops;
   void rebuild();
+  /// Wall candidates for the current particle order; keeps the histories of
+  /// contacts that persist (keyed by particle, surface and triangle).
+  void buildWallCandidates(const std::vector<std::uint32_t>* oldToNew);
+  /// Poses of kinematic walls at time t; force-driven walls advance by half steps.
+  void moveWalls(double t);
+  void driveWallsFirstHalf();
+  void driveWallsSecondHalf();
+  /// Force, torque, power, work and processed mass per wall, from this step's contacts.
+  void accountWalls();
   void computeForces();
   void firstHalf();
   void secondHalf();
@@ -138,6 +153,9 @@ class Simulation {
   std::vector<PairParams> pairs_;
   int materialCount_ = 0;
   std::vector<SurfaceRef> surfaces_;
+  std::vector<WallState> walls_;
+  std::vector<std::unique_ptr<MeshIndex>> meshes_;
+  bool movingWalls_ = false;
   CellGrid grid_;
   std::vector<std::uint32_t> cellStart_, cellOfParticle_;
   NeighborList neighbors_;
