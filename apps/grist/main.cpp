@@ -14,6 +14,7 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
+constexpr int kExitInterrupted = 130;
 
 int check(const std::string& file) {
   const grist::Scenario s = grist::loadScenario(file);
@@ -50,13 +51,26 @@ int check(const std::string& file) {
   return 0;
 }
 
-int run(const std::string& file, const std::string& out, int threads, bool quiet) {
+int run(const std::string& file, const std::string& out, int threads, bool quiet, const std::string& restart,
+        bool resume) {
   grist::Scenario s = grist::loadScenario(file);
   grist::RunOptions o;
   o.outputDirectory = out;
   o.threads = threads;
   o.progress = !quiet;
   grist::Simulation sim(std::move(s), o);
+  std::string from = restart;
+  if (resume) {
+    from = sim.newestCheckpoint();
+    if (from.empty())
+      throw grist::Error(grist::SourceLocation{file, 0, "--resume"},
+                         "a checkpoint in " + sim.outputDirectory() + "/checkpoints", "none");
+  }
+  if (!from.empty()) {
+    sim.restoreCheckpoint(from);
+    fmt::print("restarting from {} at t = {:.6g} s (step {})\n", from, sim.time(), sim.steps());
+  }
+  grist::installStopHandlers();
   const std::string dir = sim.run();
   fmt::print("finished: t = {:.6g} s, {} steps, {} particles; results in {}\n", sim.time(), sim.steps(),
              sim.particles().size(), (std::filesystem::path(dir) / "results.json").string());
@@ -76,6 +90,10 @@ int main(int argc, char** argv) {
   runCmd->add_option("--out", out, "output folder (overrides output.directory)");
   runCmd->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   runCmd->add_flag("--quiet", quiet, "no progress line");
+  std::string restart;
+  bool resume = false;
+  auto* restartOpt = runCmd->add_option("--restart", restart, "continue from this checkpoint file");
+  runCmd->add_flag("--resume", resume, "continue from the newest checkpoint in the output folder")->excludes(restartOpt);
   CLI::App* checkCmd = app.add_subcommand("check", "validate a scenario and print derived numbers");
   checkCmd->add_option("file", file, "scenario YAML file")->required();
   try {
@@ -86,10 +104,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (*checkCmd) return check(file);
-    return run(file, out, threads, quiet);
+    return run(file, out, threads, quiet, restart, resume);
   } catch (const grist::Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const grist::Interrupted& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitInterrupted;
   } catch (const grist::RunError& e) {
     std::fprintf(stderr, "run failed: %s\n", e.what());
     return kExitRunFailed;

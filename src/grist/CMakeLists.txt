@@ -36,6 +36,7 @@ add_library(grist_lib STATIC
   sim/rigid_motion.cpp
   sim/wall_state.cpp
   sim/wall_runtime.cpp
+  sim/checkpoint.cpp
 )
 target_include_directories(grist_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grist_lib

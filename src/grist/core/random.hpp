@@ -4,6 +4,8 @@
 #pragma once
 #include <cstdint>
 #include <random>
+#include <sstream>
+#include <string>
 
 namespace grist {
 
@@ -20,6 +22,16 @@ class RandomStream {
     return u;
   }
   std::uint64_t next() { return engine_(); }
+  /// The full engine state as text (the standard's portable form), for checkpoints.
+  std::string state() const {
+    std::ostringstream s;
+    s << engine_;
+    return s.str();
+  }
+  void setState(const std::string& text) {
+    std::istringstream s(text);
+    s >> engine_;
+  }
 
  private:
   std::mt19937_64 engine_;

@@ -88,6 +88,8 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
   if (!writeAll(f.fd, content, err)) bail("write", err);
   if (::fsync(f.fd) != 0) bail("fsync", errno);
   if (f.release() != 0) bail("close", errno);
+  // Test hook: a crash between the write and the rename (kill -9 there).
+  if (atomicWriteCrashHook()) throw Error("simulated crash before rename of " + path.string());
   if (::rename(tmp.c_str(), path.c_str()) != 0) bail("rename", errno);
   syncDirectory(path, dir);
 }

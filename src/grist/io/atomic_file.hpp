@@ -17,6 +17,13 @@ namespace grist {
 /// writing the same path at once (they would share the temp name).
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
 
+/// Tests only: when true, writeFileAtomic stops after writing and syncing the
+/// temporary file and before the rename, as a process killed there would.
+inline bool& atomicWriteCrashHook() {
+  static bool crash = false;
+  return crash;
+}
+
 /// Creates `dir` and any missing parents. Throws grist::Error if it (or a
 /// parent) exists but is not a directory, or creation fails.
 void ensureDirectory(const std::filesystem::path& dir);

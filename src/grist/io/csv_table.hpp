@@ -19,6 +19,12 @@ class CsvTable {
   std::string str() const;
 
   std::size_t rows() const { return rows_; }
+  /// The formatted rows (no header), and a table rebuilt from them (checkpoint restart).
+  const std::string& body() const { return body_; }
+  void restoreBody(std::string body, std::size_t rows) {
+    body_ = std::move(body);
+    rows_ = rows;
+  }
   const std::vector<std::string>& columns() const { return columns_; }
 
  private:

@@ -19,6 +19,8 @@ class PvdSeries {
   std::string str() const;
 
   std::size_t size() const { return entries_.size(); }
+  double time(std::size_t k) const { return entries_[k].time; }
+  const std::string& file(std::size_t k) const { return entries_[k].file; }
 
  private:
   struct Entry {

@@ -139,6 +139,10 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
     if (!(u.norm() > 0)) q.fail("a non-zero quaternion", "[0, 0, 0, 0]");
     return u.normalized();
   };
+  const bool sphereTemplate = !s.templates[static_cast<std::size_t>(in.particleTemplate)].isClump();
+  for (const char* key : {"orientation", "orientations"})
+    if (sphereTemplate && r.has(key))
+      r.failKey(key, "no orientation for a sphere template (a sphere has none)", fmt::format("'{}'", key));
   if (auto o = r.optionalChild("orientation")) {
     if (!(o->isScalar() && o->asString() == "random")) in.orientation = quaternion(*o);
   }
@@ -195,10 +199,10 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
     if (auto d = r.optionalChild(clump ? "sizes" : "diameters")) {
       in.diameters = d->asNumbers();
       if (in.diameters.size() != in.positions.size())
-        d->fail(fmt::format("one diameter per position ({})", in.positions.size()),
+        d->fail(fmt::format("one {} per position ({})", clump ? "size" : "diameter", in.positions.size()),
                 fmt::format("{}", in.diameters.size()));
       for (double v : in.diameters)
-        if (!(v > 0)) d->fail("positive diameters", fmt::format("{}", v));
+        if (!(v > 0)) d->fail(clump ? "positive sizes (m)" : "positive diameters (m)", fmt::format("{}", v));
     }
   } else {
     in.region = parseRegion(r.child("region"));
@@ -292,6 +296,14 @@ OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
   if (auto ids = r.optionalChild("particle_ids"))
     for (const auto& it : ids->items()) o.particleIds.push_back(it.asInteger());
   o.particlesLayout = r.choice("particles_layout", {"per_interval", "single"}, "per_interval");
+  if (auto c = r.optionalChild("checkpoint")) {
+    c->requireMap("checkpoint settings {interval, keep}");
+    o.checkpoint.interval = c->positive("interval");
+    const long long keep = c->integer("keep", 3);
+    if (keep < 1 || keep > 1000) c->failKey("keep", "a whole number from 1 to 1000", fmt::format("{}", keep));
+    o.checkpoint.keep = static_cast<int>(keep);
+    c->finish();
+  }
   r.finish();
   return o;
 }
@@ -339,6 +351,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   const YamlReader root = YamlReader::fromString(text, file);
   Scenario s;
   s.file = file;
+  s.source = text;
   std::vector<std::string> materialNames;
 
   auto materialRef = [&](const YamlReader& node) {

@@ -96,6 +96,10 @@ struct OutputSpec {
   std::vector<std::string> series;  ///< energy, contacts, walls, particles
   std::vector<long long> particleIds;  ///< empty = all
   std::string particlesLayout = "per_interval";  ///< or "single"
+  struct Checkpoint {
+    double interval = 0;  ///< s of simulated time, 0 = none
+    int keep = 3;         ///< newest checkpoints kept
+  } checkpoint;
 };
 
 struct MeasureSpec {
@@ -112,6 +116,7 @@ struct TimestepSpec {
 
 struct Scenario {
   std::string file;
+  std::string source;  ///< the scenario text (a checkpoint must belong to the same scenario)
   std::string name;
   unsigned long long seed = 0;
   Vec3 gravity;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "grist/core/constants.hpp"
+#include "grist/io/binary_stream.hpp"
 #include "grist/sim/simulation.hpp"
 
 namespace grist {
@@ -145,6 +146,33 @@ bool Inserter::tryPlace(const InsertSpec& in, State& st, double size) {
     return true;
   }
   return false;
+}
+
+void Inserter::save(BinaryWriter& w) const {
+  w.pod<std::int64_t>(total_);
+  w.pod<std::uint64_t>(states_.size());
+  for (const auto& s : states_) {
+    w.str(s.rng.state());
+    w.pod<std::int64_t>(s.done);
+    w.pod(s.massDone);
+    w.pod<std::uint8_t>(s.finished ? 1 : 0);
+    w.pod(s.lastBatch);
+    w.pod<std::int64_t>(s.deficit);
+  }
+}
+
+void Inserter::restore(BinaryReader& r) {
+  total_ = r.pod<std::int64_t>();
+  if (r.pod<std::uint64_t>() != states_.size()) r.fail("a different number of insertions than the scenario has");
+  for (auto& s : states_) {
+    s.rng.setState(r.str());
+    s.done = r.pod<std::int64_t>();
+    s.massDone = r.pod<double>();
+    s.finished = r.pod<std::uint8_t>() != 0;
+    s.lastBatch = r.pod<double>();
+    s.deficit = r.pod<std::int64_t>();
+  }
+  hash_.clear();
 }
 
 long long Inserter::pending() const {

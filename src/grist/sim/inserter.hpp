@@ -13,6 +13,8 @@
 namespace grist {
 
 class Simulation;
+class BinaryWriter;
+class BinaryReader;
 
 class Inserter {
  public:
@@ -22,6 +24,10 @@ class Inserter {
   long long inserted() const { return total_; }
   /// Rate insertions: particles that could not be placed yet.
   long long pending() const;
+
+  /// Progress and random streams of every insertion: part of the checkpoint.
+  void save(BinaryWriter& w) const;
+  void restore(BinaryReader& r);
 
   /// Simulated time between two batches of a rate insertion.
   static constexpr double kRateBatchInterval = 0.005;

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "grist/io/atomic_file.hpp"
+#include "grist/io/binary_stream.hpp"
 #include "grist/io/vtk_writer.hpp"
 #include "grist/sim/simulation.hpp"
 
@@ -24,10 +25,10 @@ void appendParticle(std::string& s, const ParticleStore& P, std::size_t i, const
 }
 }  // namespace
 
-OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path directory)
+OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path directory, bool resuming)
     : sim_(sim), dir_(std::move(directory)), lastFlush_(std::chrono::steady_clock::now()) {
   ensureDirectory(dir_);
-  removeStaleOutput();
+  if (!resuming) removeStaleOutput();
   const Scenario& s = sim.scenario();
   if (wants("energy")) {
     std::vector<std::string> cols = {"time", "kinetic_translational", "kinetic_rotational", "potential", "total"};
@@ -78,6 +79,8 @@ void OutputWriter::removeStaleOutput() {
   std::error_code ec;
   fs::remove(dir_ / "results.json", ec);
   fs::remove(dir_ / "particles.csv", ec);
+  fs::remove(dir_ / "particles.pvd", ec);
+  fs::remove(dir_ / "bodies.pvd", ec);
   for (const char* sub : {"vtk", "particles"}) {
     if (!fs::is_directory(dir_ / sub, ec)) continue;
     for (const auto& e : fs::directory_iterator(dir_ / sub, ec)) {
@@ -221,6 +224,46 @@ void OutputWriter::writeVtk() {
   writeFileAtomic(dir_ / "vtk" / bname, vtkPoints(B.position, {bid, bvel, bomega, quat, ax1, ax2, ax3}));
   bodiesPvd_.add(sim_.time(), "vtk/" + bname);
   writeFileAtomic(dir_ / "bodies.pvd", bodiesPvd_.str());
+}
+
+void OutputWriter::save(BinaryWriter& w) const {
+  w.pod<std::int64_t>(frames_);
+  for (const PvdSeries* p : {&particlesPvd_, &bodiesPvd_}) {
+    w.pod<std::uint64_t>(p->size());
+    for (std::size_t k = 0; k < p->size(); ++k) {
+      w.pod(p->time(k));
+      w.str(p->file(k));
+    }
+  }
+  w.pod<std::uint64_t>(tables_.size());
+  for (const auto& [name, table] : tables_) {
+    w.str(name);
+    w.pod<std::uint64_t>(table->rows());
+    w.str(table->body());
+  }
+  w.str(particlesLong_);
+}
+
+void OutputWriter::restore(BinaryReader& r) {
+  frames_ = static_cast<int>(r.pod<std::int64_t>());
+  for (PvdSeries* p : {&particlesPvd_, &bodiesPvd_}) {
+    *p = PvdSeries{};
+    const auto n = r.pod<std::uint64_t>();
+    for (std::uint64_t k = 0; k < n; ++k) {
+      const double t = r.pod<double>();
+      p->add(t, r.str());
+    }
+  }
+  const auto nt = r.pod<std::uint64_t>();
+  for (std::uint64_t k = 0; k < nt; ++k) {
+    const std::string name = r.str();
+    const auto rows = r.pod<std::uint64_t>();
+    std::string body = r.str();
+    auto it = tables_.find(name);
+    if (it == tables_.end()) r.fail(fmt::format("a series '{}' this scenario does not write", name));
+    it->second->restoreBody(std::move(body), rows);
+  }
+  particlesLong_ = r.str();
 }
 
 void OutputWriter::flush() {

@@ -15,10 +15,16 @@
 namespace grist {
 
 class Simulation;
+class BinaryWriter;
+class BinaryReader;
 
 class OutputWriter {
  public:
-  OutputWriter(const Simulation& sim, std::filesystem::path directory);
+  /// `resuming`: continue a run from a checkpoint (keep the files written so far).
+  OutputWriter(const Simulation& sim, std::filesystem::path directory, bool resuming);
+  /// Frame counter, .pvd series and CSV rows so far: part of the checkpoint.
+  void save(BinaryWriter& w) const;
+  void restore(BinaryReader& r);
   /// Record one output interval: VTK frame, series rows, particle records.
   void frame();
   /// Write the CSV series to disk (also done at most every few seconds by frame()).

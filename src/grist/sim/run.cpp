@@ -68,43 +68,71 @@ std::string Simulation::run() {
   const auto wall0 = Clock::now();
   setup();
   for (const auto& w : derived_.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  const std::string dir = options_.outputDirectory.empty() ? scenario_.output.directory : options_.outputDirectory;
-  std::unique_ptr<OutputWriter> out;
-  if (options_.writeOutput) out = std::make_unique<OutputWriter>(*this, dir);
+  const std::string dir = outputDirectory();
+  if (options_.writeOutput && !output_) output_ = std::make_unique<OutputWriter>(*this, dir, false);
+  OutputWriter* out = output_.get();
   const double interval = scenario_.output.interval;
-  long long nextFrame = 0;
-  long long lastFrameStep = -1;
+  RunState& rs = runState_;
   auto maybeOutput = [&]() {
     if (!out || interval <= 0) return;
-    if (time_ + 0.5 * dt_ >= static_cast<double>(nextFrame) * interval) {
+    if (time_ + 0.5 * dt_ >= static_cast<double>(rs.nextFrame) * interval) {
       out->frame();
-      lastFrameStep = steps_;
-      while (static_cast<double>(nextFrame) * interval <= time_ + 0.5 * dt_) ++nextFrame;
+      rs.lastFrameStep = steps_;
+      while (static_cast<double>(rs.nextFrame) * interval <= time_ + 0.5 * dt_) ++rs.nextFrame;
     }
   };
-  maybeOutput();
+  auto maybeCheckpoint = [&]() {
+    const auto& c = scenario_.output.checkpoint;
+    if (!out || c.interval <= 0) return;
+    if (time_ + 0.5 * dt_ >= rs.nextCheckpoint) {
+      writeCheckpoint();
+      while (rs.nextCheckpoint <= time_ + 0.5 * dt_) rs.nextCheckpoint += c.interval;
+    }
+  };
+  if (steps_ == 0) {
+    maybeOutput();
+    rs.nextCheckpoint = scenario_.output.checkpoint.interval;
+  }
 
   const double planned = plannedDuration(scenario_);
   auto lastProgress = Clock::now();
   long long lastSteps = steps_;
-  nlohmann::json stagesJson = nlohmann::json::array();
-  for (const auto& st : scenario_.stages) {
-    const double t0 = time_;
-    beginStage(st.name);
-    bool armed = false;
+  nlohmann::json stagesJson = rs.stagesDone.empty() ? nlohmann::json::array() : nlohmann::json::parse(rs.stagesDone);
+  for (; rs.stage < scenario_.stages.size(); ++rs.stage) {
+    const StageSpec& st = scenario_.stages[rs.stage];
+    if (!rs.stageBegun) {
+      rs.stageStart = time_;
+      rs.armed = false;
+      rs.stageBegun = true;
+      beginStage(st.name);
+    }
     std::string reason;
     for (;;) {
       step();
       maybeOutput();
-      const double elapsed = time_ - t0;
+      const double elapsed = time_ - rs.stageStart;
       if (st.kineticEnergyBelow > 0) {
         // Armed once the bed has moved: particles inserted at rest start
         // below any threshold and must not end the stage at once.
-        if (kinetic_ > st.kineticEnergyBelow) armed = true;
-        if (armed && elapsed >= st.minTime && kinetic_ < st.kineticEnergyBelow) { reason = "kinetic_energy_below"; break; }
+        if (kinetic_ > st.kineticEnergyBelow) rs.armed = true;
+        if (rs.armed && elapsed >= st.minTime && kinetic_ < st.kineticEnergyBelow) { reason = "kinetic_energy_below"; break; }
       }
       if (st.duration > 0 && elapsed >= st.duration - 0.5 * dt_) { reason = "duration"; break; }
       if (st.maxTime > 0 && elapsed >= st.maxTime - 0.5 * dt_) { reason = "max_time"; break; }
+      maybeCheckpoint();
+      if (stopRequested()) {
+        // SIGINT/SIGTERM: the step is complete; keep everything so far.
+        if (out) {
+          const std::string ck = writeCheckpoint();
+          out->flush();
+          throw Interrupted(fmt::format("interrupted at t = {:.6g} s (step {}); checkpoint {}. Resume with: grist run {} "
+                                        "--resume{}",
+                                        time_, steps_, ck, scenario_.file,
+                                        options_.outputDirectory.empty() ? "" : " --out " + dir));
+        }
+        throw Interrupted(fmt::format("interrupted at t = {:.6g} s (step {}); no output folder, nothing saved", time_,
+                                      steps_));
+      }
       if (options_.progress) {
         const auto now = Clock::now();
         const double since = std::chrono::duration<double>(now - lastProgress).count();
@@ -119,8 +147,10 @@ std::string Simulation::run() {
       }
     }
     stagesJson.push_back({{"name", st.name}, {"end_time", time_}, {"ended_by", reason}, {"steps", steps_}});
+    rs.stagesDone = stagesJson.dump();
+    rs.stageBegun = false;
   }
-  if (out && interval > 0 && lastFrameStep != steps_) out->frame();  // the final state is always a frame
+  if (out && interval > 0 && rs.lastFrameStep != steps_) out->frame();  // the final state is always a frame
   const double wallSeconds = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   nlohmann::json results;

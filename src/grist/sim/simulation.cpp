@@ -11,6 +11,7 @@
 #include "grist/core/constants.hpp"
 #include "grist/integrate/timestep.hpp"
 #include "grist/sim/inserter.hpp"
+#include "grist/sim/output_writer.hpp"
 
 namespace grist {
 
@@ -151,6 +152,12 @@ void Simulation::setup() {
   }
   skin_ = scenario_.skinFraction * dmax;
   walls_.assign(scenario_.walls.size(), WallState{});
+  surfaces_.clear();
+  meshes_.clear();
+  particles_ = ParticleStore{};
+  bodies_ = BodyStore{};
+  positionAtBuild_.clear();
+  nextId_ = 0;
   for (int w = 0; w < static_cast<int>(scenario_.walls.size()); ++w) {
     const Wall& wall = scenario_.walls[w];
     if (wall.mesh) {

@@ -45,6 +45,29 @@ struct RunOptions {
   long long parallelThreshold = -1;
 };
 
+/// Where a run stands between steps: which stage, since when, output and
+/// checkpoint counters. Part of the checkpoint.
+struct RunState {
+  std::size_t stage = 0;
+  bool stageBegun = false;
+  double stageStart = 0;
+  bool armed = false;
+  long long nextFrame = 0;
+  long long lastFrameStep = -1;
+  double nextCheckpoint = 0;
+  std::string stagesDone;  ///< JSON of the finished stages
+};
+
+/// A run stopped by SIGINT/SIGTERM after writing a checkpoint.
+class Interrupted : public RunError {
+ public:
+  using RunError::RunError;
+};
+
+/// Install SIGINT/SIGTERM handlers that ask running simulations to stop after the current step.
+void installStopHandlers();
+bool stopRequested();
+
 struct Energies {
   double translational = 0, rotational = 0, potential = 0;
   Vec3 rotationalByAxis;  ///< multi-sphere: rotational energy about principal axes 1, 2, 3 (ascending moment)
@@ -113,6 +136,18 @@ class Simulation {
   /// The contact history of the pair (ids a, b) from a's side, or nullptr.
   const ContactHistory* pairHistory(std::int64_t a, std::int64_t b) const;
 
+  /// Write a checkpoint of the complete state into <output>/checkpoints/
+  /// (atomically; keeps the newest output.checkpoint.keep). Returns its path.
+  std::string writeCheckpoint();
+  /// Continue from a checkpoint of this scenario (instead of setup()).
+  void restoreCheckpoint(const std::string& path);
+  /// The newest checkpoint in the output folder, or "" if none.
+  std::string newestCheckpoint() const;
+  std::string outputDirectory() const;
+  /// The checkpoint as bytes (without writing a file), for tests.
+  std::string checkpointBytes() const;
+  void restoreCheckpointBytes(const std::string& bytes, const std::string& what);
+
   /// results.json of the last run(), as text.
   const std::string& lastResults() const { return lastResults_; }
 
@@ -178,6 +213,8 @@ class Simulation {
   long long blowUpIndex_ = -1;
   bool blowUpNaN_ = false;
   bool setupDone_ = false;
+  RunState runState_;
+  std::unique_ptr<OutputWriter> output_;
   std::string lastResults_;
 };
 

@@ -1,0 +1,278 @@
+// Checkpoint and restart. The file holds the complete state between two
+// steps: particles in memory order with their positions at the last
+// neighbour build, bodies, contact and wall histories in list order, wall
+// poses and driven-wall state, insertion progress with its random streams,
+// the stage runner and the output series so far. On restart the neighbour
+// list is rebuilt from the stored build positions, which reproduces it
+// exactly, so the continued run is bit-identical to an uninterrupted one.
+//
+// Format (docs/checkpoint.md): "GRISTCKP", u32 version, u32 0, u64 FNV-1a
+// hash of the scenario text, u64 payload length, u64 FNV-1a of the payload,
+// then the payload. Written to a temporary name, fsynced and renamed.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "grist/io/atomic_file.hpp"
+#include "grist/io/binary_stream.hpp"
+#include "grist/sim/inserter.hpp"
+#include "grist/sim/output_writer.hpp"
+#include "grist/sim/simulation.hpp"
+
+namespace grist {
+
+namespace {
+constexpr char kMagic[8] = {'G', 'R', 'I', 'S', 'T', 'C', 'K', 'P'};
+constexpr std::uint32_t kVersion = 1;
+constexpr std::size_t kHeader = 8 + 4 + 4 + 8 + 8 + 8;
+
+volatile std::sig_atomic_t gStop = 0;
+extern "C" void onStopSignal(int) { gStop = 1; }
+
+template <class T>
+void restoreVec(BinaryReader& r, std::vector<T>& v, std::size_t expected, const char* what) {
+  v = r.vec<T>();
+  if (v.size() != expected) r.fail(fmt::format("{} of {} entries where {} were expected", what, v.size(), expected));
+}
+}  // namespace
+
+void installStopHandlers() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+}
+bool stopRequested() { return gStop != 0; }
+
+std::string Simulation::outputDirectory() const {
+  return options_.outputDirectory.empty() ? scenario_.output.directory : options_.outputDirectory;
+}
+
+std::string Simulation::checkpointBytes() const {
+  BinaryWriter w;
+  const ParticleStore& P = particles_;
+  w.pod(time_);
+  w.pod<std::int64_t>(steps_);
+  w.pod(dt_);
+  w.pod<std::int64_t>(rebuilds_);
+  w.pod<std::int64_t>(removed_);
+  w.pod<std::int64_t>(nextId_);
+  w.pod(kinetic_);
+  w.vec(P.id);
+  w.vec(P.templateId);
+  w.vec(P.material);
+  w.vec(P.radius);
+  w.vec(P.mass);
+  w.vec(P.invMass);
+  w.vec(P.inertia);
+  w.vec(P.invInertia);
+  w.vec(P.position);
+  w.vec(P.velocity);
+  w.vec(P.omega);
+  w.vec(P.force);
+  w.vec(P.torque);
+  w.vec(P.touched);
+  w.vec(P.body);
+  w.vec(P.offset);
+  w.vec(positionAtBuild_);
+  const BodyStore& B = bodies_;
+  w.vec(B.id);
+  w.vec(B.templateId);
+  w.vec(B.mass);
+  w.vec(B.invMass);
+  w.vec(B.inertia);
+  w.vec(B.invInertia);
+  w.vec(B.position);
+  w.vec(B.velocity);
+  w.vec(B.orientation);
+  w.vec(B.angularMomentum);
+  w.vec(B.omega);
+  w.vec(B.force);
+  w.vec(B.torque);
+  w.vec(B.touched);
+  w.vec(neighbors_.history);
+  w.vec(wallContacts_.start);
+  w.vec(wallContacts_.surface);
+  w.vec(wallContacts_.triangle);
+  w.vec(wallContacts_.history);
+  w.vec(walls_);
+  inserter_->save(w);
+  const RunState& rs = runState_;
+  w.pod<std::uint64_t>(rs.stage);
+  w.pod<std::uint8_t>(rs.stageBegun ? 1 : 0);
+  w.pod(rs.stageStart);
+  w.pod<std::uint8_t>(rs.armed ? 1 : 0);
+  w.pod<std::int64_t>(rs.nextFrame);
+  w.pod<std::int64_t>(rs.lastFrameStep);
+  w.pod(rs.nextCheckpoint);
+  w.str(rs.stagesDone);
+  w.pod<std::uint8_t>(output_ ? 1 : 0);
+  if (output_) output_->save(w);
+
+  const std::string& payload = w.bytes();
+  BinaryWriter h;
+  for (char c : kMagic) h.pod(c);
+  h.pod(kVersion);
+  h.pod<std::uint32_t>(0);
+  h.pod(fnv1a64(scenario_.source.data(), scenario_.source.size()));
+  h.pod<std::uint64_t>(payload.size());
+  h.pod(fnv1a64(payload.data(), payload.size()));
+  return h.bytes() + payload;
+}
+
+std::string Simulation::writeCheckpoint() {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(outputDirectory()) / "checkpoints";
+  ensureDirectory(dir);
+  const fs::path file = dir / fmt::format("checkpoint_{:012d}.grist", steps_);
+  writeFileAtomic(file, checkpointBytes());
+  // Keep the newest `keep`; older ones go only after the new one is safely renamed.
+  std::vector<fs::path> all;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".grist" && e.path().filename().string().rfind("checkpoint_", 0) == 0)
+      all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  const auto keep = static_cast<std::size_t>(std::max(1, scenario_.output.checkpoint.keep));
+  for (std::size_t k = 0; k + keep < all.size(); ++k) fs::remove(all[k]);
+  return file.string();
+}
+
+std::string Simulation::newestCheckpoint() const {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(outputDirectory()) / "checkpoints";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return "";
+  std::vector<fs::path> all;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.path().extension() == ".grist") all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  return all.empty() ? "" : all.back().string();
+}
+
+void Simulation::restoreCheckpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(SourceLocation{path, 0, "(checkpoint)"}, "a readable checkpoint file", "a file that cannot be opened");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  restoreCheckpointBytes(ss.str(), path);
+}
+
+void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::string& what) {
+  BinaryReader head(bytes.data(), bytes.size(), what);
+  if (bytes.size() < kHeader) head.fail(fmt::format("a file of {} bytes, shorter than the header", bytes.size()));
+  for (char c : kMagic)
+    if (head.pod<char>() != c) head.fail("a file that is not a grist checkpoint (bad magic)");
+  const auto version = head.pod<std::uint32_t>();
+  if (version != kVersion) head.fail(fmt::format("format version {} (this grist reads version {})", version, kVersion));
+  head.pod<std::uint32_t>();
+  if (head.pod<std::uint64_t>() != fnv1a64(scenario_.source.data(), scenario_.source.size()))
+    head.fail("a checkpoint of a different scenario (the scenario file changed since it was written)");
+  const auto length = head.pod<std::uint64_t>();
+  const auto sum = head.pod<std::uint64_t>();
+  if (length != bytes.size() - kHeader)
+    head.fail(fmt::format("a payload of {} bytes where the header says {} (truncated?)", bytes.size() - kHeader, length));
+  const char* payload = bytes.data() + kHeader;
+  if (fnv1a64(payload, length) != sum) head.fail("a checksum mismatch: the file is corrupt");
+
+  // Derived parameters, walls and the grid as for a new run, without inserting.
+  setupDone_ = false;
+  derived_ = derive(scenario_);
+  setup();  // inserts the t = 0 particles; replaced below
+  BinaryReader r(payload, length, what);
+  ParticleStore& P = particles_;
+  time_ = r.pod<double>();
+  steps_ = r.pod<std::int64_t>();
+  dt_ = r.pod<double>();
+  rebuilds_ = r.pod<std::int64_t>();
+  removed_ = r.pod<std::int64_t>();
+  nextId_ = r.pod<std::int64_t>();
+  kinetic_ = r.pod<double>();
+  P.id = r.vec<std::int64_t>();
+  const std::size_t n = P.id.size();
+  restoreVec(r, P.templateId, n, "templates");
+  restoreVec(r, P.material, n, "materials");
+  restoreVec(r, P.radius, n, "radii");
+  restoreVec(r, P.mass, n, "masses");
+  restoreVec(r, P.invMass, n, "inverse masses");
+  restoreVec(r, P.inertia, n, "inertias");
+  restoreVec(r, P.invInertia, n, "inverse inertias");
+  restoreVec(r, P.position, n, "positions");
+  restoreVec(r, P.velocity, n, "velocities");
+  restoreVec(r, P.omega, n, "angular velocities");
+  restoreVec(r, P.force, n, "forces");
+  restoreVec(r, P.torque, n, "torques");
+  restoreVec(r, P.touched, n, "wall marks");
+  restoreVec(r, P.body, rigid_ ? n : 0, "body indices");
+  restoreVec(r, P.offset, rigid_ ? n : 0, "body offsets");
+  restoreVec(r, positionAtBuild_, n, "build positions");
+  BodyStore& B = bodies_;
+  B.id = r.vec<std::int64_t>();
+  const std::size_t nb = B.id.size();
+  restoreVec(r, B.templateId, nb, "body templates");
+  restoreVec(r, B.mass, nb, "body masses");
+  restoreVec(r, B.invMass, nb, "body inverse masses");
+  restoreVec(r, B.inertia, nb, "body inertias");
+  restoreVec(r, B.invInertia, nb, "body inverse inertias");
+  restoreVec(r, B.position, nb, "body positions");
+  restoreVec(r, B.velocity, nb, "body velocities");
+  restoreVec(r, B.orientation, nb, "body orientations");
+  restoreVec(r, B.angularMomentum, nb, "body angular momenta");
+  restoreVec(r, B.omega, nb, "body angular velocities");
+  restoreVec(r, B.force, nb, "body forces");
+  restoreVec(r, B.torque, nb, "body torques");
+  restoreVec(r, B.touched, nb, "body wall marks");
+  for (std::uint32_t b : P.body)
+    if (b >= nb) r.fail("a sphere whose body index is out of range");
+  for (int t : P.templateId)
+    if (t < 0 || static_cast<std::size_t>(t) >= scenario_.templates.size()) r.fail("a template index out of range");
+  for (int m : P.material)
+    if (m < 0 || m >= materialCount_) r.fail("a material index out of range");
+
+  // The neighbour list from the positions it was built at: same order, same pairs.
+  cellOfParticle_.resize(n);
+  std::vector<std::uint32_t> cells(n), order;
+  for (std::size_t i = 0; i < n; ++i) cells[i] = grid_.cellOf(positionAtBuild_[i]);
+  grid_.sortByCell(cells, order, cellStart_);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (order[i] != i) r.fail("particles not in the order of their last neighbour build");
+    cellOfParticle_[i] = cells[i];
+  }
+  buildNeighborList(grid_, cellStart_, cellOfParticle_, positionAtBuild_, P.radius, skin_, neighbors_,
+                    rigid_ ? P.body.data() : nullptr);
+  if (rigid_) indexBodyElements();
+  restoreVec(r, neighbors_.history, neighbors_.pairs(), "pair histories");
+  WallContactList& W = wallContacts_;
+  restoreVec(r, W.start, n + 1, "wall candidate offsets");
+  const std::size_t nw = W.start.back();
+  restoreVec(r, W.surface, nw, "wall candidates");
+  restoreVec(r, W.triangle, nw, "wall triangles");
+  restoreVec(r, W.history, nw, "wall histories");
+  for (std::uint32_t s : W.surface)
+    if (s >= surfaces_.size()) r.fail("a wall surface index out of range");
+  W.force.assign(nw, Vec3{});
+  W.point.assign(nw, Vec3{});
+  restoreVec(r, walls_, scenario_.walls.size(), "walls");
+  inserter_->restore(r);
+  RunState& rs = runState_;
+  rs.stage = r.pod<std::uint64_t>();
+  rs.stageBegun = r.pod<std::uint8_t>() != 0;
+  rs.stageStart = r.pod<double>();
+  rs.armed = r.pod<std::uint8_t>() != 0;
+  rs.nextFrame = r.pod<std::int64_t>();
+  rs.lastFrameStep = r.pod<std::int64_t>();
+  rs.nextCheckpoint = r.pod<double>();
+  rs.stagesDone = r.str();
+  if (rs.stage > scenario_.stages.size()) r.fail("a stage index beyond the scenario's stages");
+  pairContactsOf_.assign(n, 0);
+  wallContactsOf_.assign(n, 0);
+  needRebuild_ = false;
+  if (r.pod<std::uint8_t>() && options_.writeOutput) {
+    output_ = std::make_unique<OutputWriter>(*this, outputDirectory(), true);
+    output_->restore(r);
+  }
+  setupDone_ = true;
+}
+
+}  // namespace grist
