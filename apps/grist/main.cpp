@@ -39,6 +39,8 @@ int check(const std::string& file) {
   }
   fmt::print("walls           {}\n", s.walls.size());
   fmt::print("particles       {} planned ({:.4g} kg) at start\n", d.plannedParticles, d.plannedMass);
+  fmt::print("memory          about {:.0f} MiB estimated for {:.3g} spheres\n", d.estimatedMemory / 1048576.0,
+             d.expectedSpheres);
   fmt::print("rayleigh step   {:.4g} s\n", d.rayleighTime);
   fmt::print("time step       {:.4g} s ({})\n", d.timestep,
              s.timestep.automatic ? fmt::format("auto, {} x Rayleigh", s.timestep.value) : std::string("given"));

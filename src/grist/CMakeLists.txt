@@ -10,6 +10,7 @@ add_library(grist_lib STATIC
   geometry/motion.cpp
   geometry/stl_reader.cpp
   geometry/mesh_contact.cpp
+  geometry/rigs.cpp
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
   contact/contact_model.cpp

@@ -89,3 +89,31 @@ TEST(RunGuards, BlowUpStopsWithStepParticleAndCause) {
     EXPECT_NE(m.find("time step"), std::string::npos) << m;
   }
 }
+
+TEST(RunGuards, RunTooLargeForMemoryIsRefusedUpFront) {
+  // 40 million spheres need about 35 GiB by the documented per-sphere and
+  // per-pair figures: more than the machine has; refused before any insertion.
+  const std::string yaml = R"(
+simulation: {name: huge, seed: 1, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
+materials:
+  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
+interactions:
+  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
+particles:
+  bead: {material: glass, shape: sphere, diameter: 1.0e-3}
+insert:
+  - {particles: bead, count: 40000000, region: {type: box, min: [0, 0, 0], max: [2, 2, 2]}}
+stages:
+  - {name: s, duration: 0.01}
+)";
+  const auto scenario = grist::parseScenario(yaml, "huge.yaml");
+  const auto d = grist::Simulation::derive(scenario);
+  EXPECT_GT(d.estimatedMemory, 3.0e10);
+  grist::Simulation sim(scenario, {"", 1, false, false});
+  try {
+    sim.setup();
+    FAIL() << "a 35 GiB run was not refused";
+  } catch (const grist::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+  }
+}

@@ -71,7 +71,9 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
   node.requireMap("a wall description");
   Wall w;
   w.name = name;
-  w.type = node.choice("type", {"plane", "box", "cylinder", "cone", "disc", "mesh"});
+  // "rig" is listed for the did-you-mean; rigs are expanded by expandRig (rigs.hpp).
+  w.type = node.choice("type", {"plane", "box", "cylinder", "cone", "disc", "mesh", "rig"});
+  if (w.type == "rig") node.failKey("type", "a single wall type (a rig is expanded by expandRig)", "'rig'");
   w.materialName = node.string("material");
   if (auto m = node.optionalChild("motion")) w.motion = WallMotion::parse(*m);
   w.motionStage = node.string("motion_stage", "");

@@ -9,6 +9,7 @@
 
 #include "grist/contact/restitution_map.hpp"
 #include "grist/core/constants.hpp"
+#include "grist/geometry/rigs.hpp"
 #include "grist/scenario/yaml_reader.hpp"
 
 namespace grist {
@@ -457,13 +458,21 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
       s.templates.push_back(std::move(pt));
     }
   }
+  std::vector<std::string> wallKeys;  // the walls: key of each wall (a rig's parts share theirs)
   if (auto w = root.optionalChild("walls")) {
     w->requireMap("walls by name");
     for (const auto& n : w->keys()) {
       const YamlReader wr = w->child(n);
-      Wall wall = parseWall(wr, n);
-      wall.material = materialRef(wr.child("material"));
-      s.walls.push_back(std::move(wall));
+      // A rig (rigs.hpp) expands into several walls named <n>.<part>.
+      const bool rig = wr.isMap() && wr.has("type") && wr.child("type").isScalar() && wr.string("type") == "rig";
+      std::vector<Wall> parts;
+      if (rig) parts = expandRig(wr, n);
+      else parts.push_back(parseWall(wr, n));
+      for (auto& wall : parts) {
+        wall.material = materialRef(wr.child("material"));
+        wallKeys.push_back(n);
+        s.walls.push_back(std::move(wall));
+      }
     }
   }
   {  // insert
@@ -480,6 +489,25 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
     for (std::size_t k = 0; k < items.size(); ++k) s.stages.push_back(parseStage(items[k], k));
     if (s.stages.empty()) list.fail("at least one stage", "an empty list");
   }
+  // A wall's motion stage must be one of the stages: a misspelt one would
+  // never start it. Reported at the key that names it (motion_stage, or a
+  // rig's lift_stage, gate_stage...).
+  if (auto w = root.optionalChild("walls"))
+    for (std::size_t i = 0; i < s.walls.size(); ++i) {
+      const std::string& st = s.walls[i].motionStage;
+      std::vector<std::string> names;
+      for (const auto& g : s.stages) names.push_back(g.name);
+      if (st.empty() || std::find(names.begin(), names.end(), st) != names.end()) continue;
+      const YamlReader wr = w->child(wallKeys[i]);
+      std::string key = "motion_stage";
+      for (const auto& k : wr.keys())
+        if (k.size() > 6 && k.ends_with("_stage") && wr.child(k).isScalar() && wr.string(k) == st) key = k;
+      std::string list;
+      for (const auto& g : names) list += (list.empty() ? "'" : ", '") + g + "'";
+      const std::string near = closestWord(st, names);
+      throw Error(wr.locationOf(key), "the name of one of the stages (" + list + ")", fmt::format("'{}'", st),
+                  near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
+    }
   if (auto o = root.optionalChild("output")) s.output = parseOutput(*o, s.name);
   else {
     s.output.directory = "out/" + s.name;
@@ -507,10 +535,10 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
                                 s.materials[particleMats[a]].name, s.materials[particleMats[b]].name),
                     "none");
   if (auto w = root.optionalChild("walls"))
-    for (const auto& wall : s.walls)
+    for (std::size_t i = 0; i < s.walls.size(); ++i)
       for (int pm : particleMats)
-        if (!s.interaction(pm, wall.material))
-          throw Error(w->child(wall.name).locationOf("material"),
+        if (const Wall& wall = s.walls[i]; !s.interaction(pm, wall.material))
+          throw Error(w->child(wallKeys[i]).locationOf("material"),
                       fmt::format("an interaction between particle material '{}' and wall material '{}'",
                                   s.materials[pm].name, s.materials[wall.material].name),
                       "none in 'interactions'");

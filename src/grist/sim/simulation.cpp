@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,20 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
         "time step {:.3g} s is above 1/20 of the Hertz collision time {:.3g} s at {:.3g} m/s", d.timestep,
         d.collisionTime, d.expectedSpeed));
   for (const auto& in : s.inserts) {
+    const ParticleTemplate& t = s.templates[in.particleTemplate];
+    const double perBody = t.isClump() ? static_cast<double>(t.clump->shape.spheres.size()) : 1.0;
+    double bodies = static_cast<double>(in.count + static_cast<long long>(in.positions.size()));
+    const double meanMass = t.density(s.materials[t.material]) * t.meanVolume();
+    if (in.mode == InsertSpec::Mode::Mass) bodies = in.mass / meanMass;
+    if (in.mode == InsertSpec::Mode::Rate) {
+      const double span = (in.stop > 0 ? in.stop - in.start : 10.0);
+      bodies = in.count > 0 ? static_cast<double>(in.count)
+                            : (in.rateIsMass ? in.rate * span / meanMass : in.rate * span);
+    }
+    d.expectedSpheres += bodies * perBody;
+  }
+  d.estimatedMemory = d.expectedSpheres * (kBytesPerSphere + kPairsPerSphere * kBytesPerPair);
+  for (const auto& in : s.inserts) {
     const Material& m = s.materials[s.templates[in.particleTemplate].material];
     const ParticleTemplate& tpl = s.templates[in.particleTemplate];
     const double meanMass = tpl.density(m) * tpl.meanVolume();
@@ -136,6 +151,15 @@ void Simulation::setup() {
   if (setupDone_) return;
   derived_ = derive(scenario_);
   dt_ = derived_.timestep;
+  {
+    // Refuse up front what cannot fit in this machine's memory.
+    const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (physical > 0 && derived_.estimatedMemory > 0.8 * physical)
+      throw Error(SourceLocation{scenario_.file, 0, "insert"},
+                  fmt::format("a run that fits in 80 % of this machine's {:.1f} GiB", physical / 1073741824.0),
+                  fmt::format("an estimated {:.1f} GiB for {:.3g} spheres", derived_.estimatedMemory / 1073741824.0,
+                              derived_.expectedSpheres));
+  }
   materialCount_ = static_cast<int>(scenario_.materials.size());
   pairs_.assign(static_cast<std::size_t>(materialCount_) * materialCount_, PairParams{});
   for (int a = 0; a < materialCount_; ++a)
@@ -188,20 +212,7 @@ void Simulation::setup() {
   // Cells: at least one interaction range wide, and not many more than the
   // particles need (each rebuild touches every cell): a few cells per sphere
   // expected, so a vast, sparsely filled domain gets coarser cells.
-  double expectedSpheres = 0;
-  for (const auto& in : scenario_.inserts) {
-    const ParticleTemplate& t = scenario_.templates[in.particleTemplate];
-    const double perBody = t.isClump() ? static_cast<double>(t.clump->shape.spheres.size()) : 1.0;
-    double bodies = static_cast<double>(in.count + static_cast<long long>(in.positions.size()));
-    const double meanMass = t.density(scenario_.materials[t.material]) * t.meanVolume();
-    if (in.mode == InsertSpec::Mode::Mass) bodies = in.mass / meanMass;
-    if (in.mode == InsertSpec::Mode::Rate) {
-      const double span = (in.stop > 0 ? in.stop - in.start : 10.0);
-      bodies = in.count > 0 ? static_cast<double>(in.count)
-                            : (in.rateIsMass ? in.rate * span / meanMass : in.rate * span);
-    }
-    expectedSpheres += bodies * perBody;
-  }
+  const double expectedSpheres = derived_.expectedSpheres;
   const double maxCells = std::clamp(8.0 * expectedSpheres, 32768.0, 16777216.0);
   grid_ = CellGrid(domainLo_, domainHi_, dmax + skin_, static_cast<std::size_t>(maxCells));
   forceKernel_ = selectForceKernel(scenario_.contactModel);

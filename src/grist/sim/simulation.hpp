@@ -82,8 +82,14 @@ struct DerivedNumbers {
   double expectedSpeed = 0;  ///< m/s, used for the collision time
   long long plannedParticles = 0;  ///< count known before the run (-1 contributions from mass/rate ignored)
   double plannedMass = 0;          ///< kg of the count/explicit insertions (mass targets added as given)
+  double expectedSpheres = 0;       ///< spheres expected over the run (rate insertions included)
+  double estimatedMemory = 0;       ///< bytes, from the per-sphere and per-pair figures of docs/performance.md
   std::vector<std::string> warnings;
 };
+
+/// State bytes per sphere and per candidate pair (docs/performance.md), and
+/// the candidate pairs expected per sphere in a dense bed (half list, skin 0.1 d).
+inline constexpr double kBytesPerSphere = 200, kBytesPerPair = 172, kPairsPerSphere = 4;
 
 class Simulation {
  public:

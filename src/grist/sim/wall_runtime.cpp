@@ -137,7 +137,7 @@ void Simulation::driveWallsFirstHalf() {
   const double h = 0.5 * dt_;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const auto& d = scenario_.walls[w].driven;
-    if (!d) continue;
+    if (!d || walls_[w].stageStart < 0) continue;  // at rest until its motion_stage begins
     WallState& s = walls_[w];
     if (d->servo) {
       // Speed proportional to the force error (the particles' reaction along
@@ -156,7 +156,7 @@ void Simulation::driveWallsSecondHalf() {
   const double h = 0.5 * dt_;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const auto& d = scenario_.walls[w].driven;
-    if (!d) continue;
+    if (!d || walls_[w].stageStart < 0) continue;  // at rest until its motion_stage begins
     WallState& s = walls_[w];
     // Newton along the axis: external force, weight, and the particles' push.
     s.drivenForce = d->externalForce + (d->gravity ? d->mass * dot(scenario_.gravity, d->axis) : 0.0) +

@@ -1,0 +1,7 @@
+# libFuzzer target over the YAML scenario front end (docs/fuzzing.md).
+# Configured only with -DGRIST_FUZZ=ON and clang; the top-level CMakeLists
+# then compiles everything with -fsanitize=fuzzer-no-link,address,undefined.
+add_executable(grist_fuzz_scenario fuzz_scenario.cpp)
+target_link_libraries(grist_fuzz_scenario PRIVATE grist_lib grist_warnings)
+target_compile_options(grist_fuzz_scenario PRIVATE -fsanitize=fuzzer)
+target_link_options(grist_fuzz_scenario PRIVATE -fsanitize=fuzzer)
