@@ -57,19 +57,32 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   if (s.output.vtk) {
     ensureDirectory(dir_ / "vtk");
     // Walls do not move in this version: one file for the whole run.
-    std::vector<Vec3> verts;
-    std::vector<std::array<std::int64_t, 3>> tris;
-    std::vector<std::int64_t> wallId;
+    // Walls in their reference pose, tessellated once; moving walls are
+    // written per frame in their current pose (walls.pvd), static ones once.
     for (std::size_t w = 0; w < s.walls.size(); ++w)
       for (const auto& t : tessellate(s.walls[w], sim.domainMin(), sim.domainMax())) {
-        const auto b = static_cast<std::int64_t>(verts.size());
-        verts.insert(verts.end(), {t.a, t.b, t.c});
-        tris.push_back({b, b + 1, b + 2});
-        wallId.push_back(static_cast<std::int64_t>(w));
+        wallVerts_.insert(wallVerts_.end(), {t.a, t.b, t.c});
+        wallOf_.push_back(static_cast<std::int64_t>(w));
       }
-    VtkArray wid{"wall", 1, {}, wallId};
-    writeFileAtomic(dir_ / "vtk" / "walls.vtp", vtkTriangles(verts, tris, {wid}));
+    bool moving = false;
+    for (const auto& w : s.walls) moving = moving || w.isMoving();
+    if (!moving) writeWalls("walls.vtp");
   }
+}
+
+void OutputWriter::writeWalls(const std::string& name) {
+  std::vector<Vec3> verts(wallVerts_.size());
+  std::vector<std::array<std::int64_t, 3>> tris(wallOf_.size());
+  for (std::size_t k = 0; k < wallOf_.size(); ++k) {
+    const WallState& ws = sim_.wallState(static_cast<int>(wallOf_[k]));
+    for (std::size_t c = 0; c < 3; ++c) {
+      const Vec3& v = wallVerts_[3 * k + c];
+      verts[3 * k + c] = ws.moving ? ws.pose.apply(v) : v;
+    }
+    const auto b = static_cast<std::int64_t>(3 * k);
+    tris[k] = {b, b + 1, b + 2};
+  }
+  writeFileAtomic(dir_ / "vtk" / name, vtkTriangles(verts, tris, {VtkArray{"wall", 1, {}, wallOf_}}));
 }
 
 void OutputWriter::removeStaleOutput() {
@@ -81,11 +94,12 @@ void OutputWriter::removeStaleOutput() {
   fs::remove(dir_ / "particles.csv", ec);
   fs::remove(dir_ / "particles.pvd", ec);
   fs::remove(dir_ / "bodies.pvd", ec);
+  fs::remove(dir_ / "walls.pvd", ec);
   for (const char* sub : {"vtk", "particles"}) {
     if (!fs::is_directory(dir_ / sub, ec)) continue;
     for (const auto& e : fs::directory_iterator(dir_ / sub, ec)) {
       const std::string n = e.path().filename().string();
-      if ((n.rfind("particles_", 0) == 0 || n.rfind("bodies_", 0) == 0) &&
+      if ((n.rfind("particles_", 0) == 0 || n.rfind("bodies_", 0) == 0 || n.rfind("walls_", 0) == 0) &&
           (e.path().extension() == ".vtp" || e.path().extension() == ".csv"))
         fs::remove(e.path(), ec);
     }
@@ -203,6 +217,14 @@ void OutputWriter::writeVtk() {
   writeFileAtomic(dir_ / "vtk" / name, vtkPoints(P.position, {id, radius, vel, omega, force}));
   particlesPvd_.add(sim_.time(), "vtk/" + name);
   writeFileAtomic(dir_ / "particles.pvd", particlesPvd_.str());
+  bool moving = false;
+  for (const auto& w : sim_.scenario().walls) moving = moving || w.isMoving();
+  if (moving) {
+    const std::string wname = fmt::format("walls_{:06d}.vtp", frames_);
+    writeWalls(wname);
+    wallsPvd_.add(sim_.time(), "vtk/" + wname);
+    writeFileAtomic(dir_ / "walls.pvd", wallsPvd_.str());
+  }
   if (!rigid) return;
   const BodyStore& B = sim_.bodies();
   VtkArray bid{"id", 1, {}, {}}, bvel{"velocity", 3, {}, {}}, bomega{"angular_velocity", 3, {}, {}},
@@ -228,7 +250,7 @@ void OutputWriter::writeVtk() {
 
 void OutputWriter::save(BinaryWriter& w) const {
   w.pod<std::int64_t>(frames_);
-  for (const PvdSeries* p : {&particlesPvd_, &bodiesPvd_}) {
+  for (const PvdSeries* p : {&particlesPvd_, &bodiesPvd_, &wallsPvd_}) {
     w.pod<std::uint64_t>(p->size());
     for (std::size_t k = 0; k < p->size(); ++k) {
       w.pod(p->time(k));
@@ -246,7 +268,7 @@ void OutputWriter::save(BinaryWriter& w) const {
 
 void OutputWriter::restore(BinaryReader& r) {
   frames_ = static_cast<int>(r.pod<std::int64_t>());
-  for (PvdSeries* p : {&particlesPvd_, &bodiesPvd_}) {
+  for (PvdSeries* p : {&particlesPvd_, &bodiesPvd_, &wallsPvd_}) {
     *p = PvdSeries{};
     const auto n = r.pod<std::uint64_t>();
     for (std::uint64_t k = 0; k < n; ++k) {

@@ -8,8 +8,10 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "grist/io/csv_table.hpp"
+#include "grist/core/vec3.hpp"
 #include "grist/io/pvd_writer.hpp"
 
 namespace grist {
@@ -38,10 +40,13 @@ class OutputWriter {
   void writeBodyRecords();
   bool wants(const std::string& series) const;
   void removeStaleOutput();
+  void writeWalls(const std::string& name);
 
   const Simulation& sim_;
   std::filesystem::path dir_;
-  PvdSeries particlesPvd_, bodiesPvd_;
+  PvdSeries particlesPvd_, bodiesPvd_, wallsPvd_;
+  std::vector<Vec3> wallVerts_;         ///< triangles of all walls, reference pose
+  std::vector<std::int64_t> wallOf_;    ///< wall index of each triangle
   std::map<std::string, std::unique_ptr<CsvTable>> tables_;
   std::string particlesLong_;  ///< the single particles.csv, when that layout is chosen
   int frames_ = 0;
