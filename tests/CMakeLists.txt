@@ -6,7 +6,9 @@ function(grist_test name label)
   target_link_libraries(${name} PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
   target_compile_options(${name} PRIVATE ${GRIST_OPT_FLAGS})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS ${label})
+  # Passive waiting: threads that sleep at barriers instead of spinning, so
+  # tests running side by side (ctest -j) do not starve each other.
+  set_tests_properties(${name} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 grist_test(test_size_distribution unit unit/test_size_distribution.cpp)
@@ -30,7 +32,8 @@ grist_test(test_neighbor_list unit unit/test_neighbor_list.cpp)
 grist_test(test_run_guards unit unit/test_run_guards.cpp)
 
 # Every example scenario must pass validation (`grist check` exits 0).
-foreach(example settle_demo funnel_flow)
+foreach(example settle_demo funnel_flow rig_lifted_cylinder rig_wedge_hopper rig_rotating_drum
+                rig_tilting_plate rig_piston_press rig_measuring_cylinder)
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
   set_tests_properties(example_check_${example} PROPERTIES LABELS unit)
@@ -45,3 +48,7 @@ grist_test(test_clump_shapes unit unit/test_clump_shapes.cpp)
 grist_test(test_checkpoint_restart verification verification/test_checkpoint_restart.cpp)
 grist_test(test_mesh_walls verification verification/test_mesh_walls.cpp)
 grist_test(test_piston_hertz verification verification/test_piston_hertz.cpp)
+grist_test(test_drum_energy verification verification/test_drum_energy.cpp)
+grist_test(test_driven_piston verification verification/test_driven_piston.cpp)
+grist_test(test_wall_drag unit unit/test_wall_drag.cpp)
+grist_test(test_rigs unit unit/test_rigs.cpp)

@@ -173,7 +173,8 @@ void comparePaths(const Vec3& dir, const Start& s0, bool rolling, std::size_t mi
     if (mesh[k].contacts != 1) ++badContacts;
     triangles.insert(triangleUnder(mesh[k].x.x, mesh[k].x.y));
     if (k > 0) {
-      const int i = static_cast<int>(std::lround(mesh[k].x.x / kH)), j = static_cast<int>(std::lround(mesh[k].x.y / kH));
+      const int i = static_cast<int>(std::lround(mesh[k].x.x / kH));
+      const int j = static_cast<int>(std::lround(mesh[k].x.y / kH));
       for (int di = -1; di <= 1; ++di)
         for (int dj = -1; dj <= 1; ++dj)
           if (vertexToSegment(coord(i + di), coord(j + dj), mesh[k - 1].x, mesh[k].x) < 1e-9)

@@ -10,7 +10,7 @@
 // sphere starts touching both walls and moving at -v/2, the velocity of the
 // symmetric quasi-static solution (centre at r - v t / 2), so no oscillation is
 // excited and inertia plays no part. Tolerance 2% over delta in [0.1, 1]
-// delta_max (delta_max = 2% of r), for a plane, a disc and a mesh piston
+// delta_max (delta_max = 6% of r), for a plane, a disc and a mesh piston
 // (a 2 x 2 x 2 triangle square touching the sphere at its centre vertex).
 #include <gtest/gtest.h>
 
@@ -63,7 +63,9 @@ std::string writePistonMesh(double a) {
 }
 
 void squeeze(const std::string& piston, const char* label) {
-  const double deltaMax = 0.02 * kR;
+  // delta_max = 6% of r: the piston travels 0.6 mm, more than half the skin
+  // (0.1 d = 1 mm), so its wall candidates are rebuilt on the way.
+  const double deltaMax = 0.06 * kR;
   const double T = 2 * deltaMax / kV;  // piston travel d = 2 delta
   const std::string yaml = fmt::format(
       "simulation: {{name: piston-hertz, gravity: [0, 0, 0], timestep: {{auto: 0.2}},\n"

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "grist/core/constants.hpp"
+#include "grist/core/error.hpp"
 
 namespace grist {
 
@@ -209,9 +210,16 @@ HopperCommon hopperCommon(const YamlReader& n, double defaultFloorRadius) {
   HopperCommon c;
   c.gate = n.boolean("gate", true);
   if (c.gate) {
-    if (!n.has("gate_stage"))
-      n.failKey("gate_stage", "the stage at whose start the gate opens (or gate: false for an open orifice)",
-                "none");
+    if (!n.has("gate_stage")) {
+      // child() reports a near miss as the typo it is; otherwise say what it is for.
+      try {
+        n.child("gate_stage");
+      } catch (const Error& e) {
+        if (e.found().starts_with("unknown key")) throw;
+        throw Error(e.where(), "the required key 'gate_stage' (the stage at whose start the gate opens)",
+                    "it missing", "or gate: false for an orifice that is open from the start");
+      }
+    }
     c.gateStage = stage(n, "gate_stage");
     c.gateSpeed = n.positive("gate_speed", c.gateSpeed);
   } else {

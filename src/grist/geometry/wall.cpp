@@ -130,14 +130,31 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
     std::filesystem::path file = f.asString();
     // Relative paths are relative to the scenario file.
     if (file.is_relative()) file = std::filesystem::path(node.file()).parent_path() / file;
-    TriangleMesh mesh = readStl(file.string(), node.positive("scale", 1.0));
+    // Only a regular file: a device (/dev/zero) or a FIFO would be read
+    // without end. STL errors are reported at this key of the scenario.
+    std::error_code ec;
+    const auto st = std::filesystem::status(file, ec);
+    if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+      f.fail("a regular STL file", fmt::format("'{}', which is not a regular file", file.string()));
+    const double scale = node.positive("scale", 1.0);
+    TriangleMesh mesh;
+    try {
+      mesh = readStl(file.string(), scale);
+    } catch (const Error& e) {
+      throw Error(node.locationOf("file"), "a readable, valid STL file", e.what());
+    }
     if (auto r = node.optionalChild("rotate")) {
       const Quat q = Quat::fromAxisAngle(direction(*r, "axis"), r->number("angle"));
       r->finish();
       for (auto& v : mesh.vertices) v = q.rotate(v);
     }
     const Vec3 shift = node.vec3("translate", {});
-    for (auto& v : mesh.vertices) v += shift;
+    for (auto& v : mesh.vertices) {
+      v += shift;
+      if (!isFinite(v))
+        node.failKey("translate", "finite vertex coordinates after scale, rotate and translate",
+                     fmt::format("a vertex at {}", show(v)));
+    }
     w.boundsMin = w.boundsMax = mesh.vertices.front();
     for (const auto& v : mesh.vertices) {
       w.boundsMin = cwiseMin(w.boundsMin, v);

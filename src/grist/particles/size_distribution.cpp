@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -34,16 +35,18 @@ double normalMass(double a, double b) {
 
 /// Scientific form with at most 6 significant digits and an unpadded exponent
 /// ("1.8e-3"), or plain shortest form for moderate values such as sigma or n.
+/// Never throws: inf and nan have no exponent to trim, and a subnormal value
+/// would make std::stod throw out_of_range (strtod just sets errno).
 std::string num(double v) {
   const double av = std::abs(v);
-  if (av == 0 || (av >= 1e-2 && av < 1e4)) return fmt::format("{}", v);
+  if (!std::isfinite(v) || av == 0 || (av >= 1e-2 && av < 1e4)) return fmt::format("{}", v);
   std::string s;
   for (int p = 0; p <= 5; ++p) {
     s = fmt::format("{:.{}e}", v, p);
-    if (std::stod(s) == v) break;
+    if (std::strtod(s.c_str(), nullptr) == v) break;
   }
   const auto e = s.find('e');
-  return s.substr(0, e) + "e" + std::to_string(std::stoi(s.substr(e + 1)));
+  return s.substr(0, e) + "e" + std::to_string(std::atoi(s.c_str() + e + 1));
 }
 
 // Programmatic callers get an Error naming the parameter, without a file.

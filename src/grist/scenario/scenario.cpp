@@ -18,6 +18,17 @@ namespace {
 
 constexpr long long kMaxParticles = 50'000'000;  // refuse counts that cannot fit a machine
 
+/// Bodies an insertion places that are known when the scenario is read:
+/// its count (also a rate insertion's cap), its explicit positions, or for a
+/// mass insertion the mass over the template's mean body mass.
+double estimatedBodies(const InsertSpec& in, const Scenario& s) {
+  if (in.mode == InsertSpec::Mode::Mass) {
+    const ParticleTemplate& t = s.templates[static_cast<std::size_t>(in.particleTemplate)];
+    return in.mass / (t.density(s.materials[static_cast<std::size_t>(t.material)]) * t.meanVolume());
+  }
+  return static_cast<double>(in.count) + static_cast<double>(in.positions.size());
+}
+
 Region parseRegion(const YamlReader& r) {
   r.requireMap("a region");
   Region g;
@@ -225,12 +236,21 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
       const double solid = mode == "count" ? static_cast<double>(in.count) * t.meanVolume()
                                            : in.mass / t.density(s.materials[static_cast<std::size_t>(t.material)]);
       const double fill = solid / in.region->volume();
-      if (fill > kMaxRandomFill)
+      if (!(fill <= kMaxRandomFill))  // also NaN (an infinite solid volume in an infinite region)
         r.failKey(mode, fmt::format("at most what random placement can fit in the region (solid fraction <= {})",
                                     kMaxRandomFill),
                   fmt::format("solid fraction {:.3f} ({:.4g} m3 of particles in {:.4g} m3)", fill, solid,
                               in.region->volume()),
                   "enlarge the region, insert fewer particles, or insert by rate");
+      if (mode == "mass") {
+        // The count a mass stands for is bounded like an explicit count (and
+        // must be a number: tiny grains have a mean mass that rounds to 0).
+        const double bodies = estimatedBodies(in, s);
+        if (!(bodies <= static_cast<double>(kMaxParticles)))
+          r.failKey("mass", fmt::format("at most {} particles (the limit of one run)", kMaxParticles),
+                    fmt::format("{:.4g} kg, about {:.4g} particles of {:.4g} kg", in.mass, bodies,
+                                in.mass / bodies));
+      }
     } else if (mode == "rate") {
       in.mode = InsertSpec::Mode::Rate;
       const YamlReader rate = r.child("rate");
@@ -478,10 +498,10 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   {  // insert
     const YamlReader list = root.child("insert");
     for (const auto& r : list.items()) s.inserts.push_back(parseInsert(r, s));
-    long long total = 0;
-    for (const auto& in : s.inserts) total += in.count;
-    if (total > kMaxParticles)
-      list.fail(fmt::format("at most {} particles in all", kMaxParticles), fmt::format("{}", total));
+    double total = 0;  // count, explicit and mass insertions (a mass as the count it stands for)
+    for (const auto& in : s.inserts) total += estimatedBodies(in, s);
+    if (total > static_cast<double>(kMaxParticles))
+      list.fail(fmt::format("at most {} particles in all", kMaxParticles), fmt::format("{:.0f}", total));
   }
   {  // stages
     const YamlReader list = root.child("stages");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace grist {
 
@@ -53,22 +54,48 @@ YamlReader YamlReader::fromFile(const std::string& path) {
 }
 
 namespace {
+// Bounds on the tree a scenario may hold. Aliases (*name) reuse a node
+// without copying it, so a short file can describe an exponentially large
+// tree ("billion laughs") or, with an alias inside its own anchor, a cyclic
+// one; every walk over the tree would then run forever. The limits count the
+// tree with aliases expanded: a file without aliases has fewer nodes than
+// characters, so kMaxExtraNodes only caps what aliases add.
+constexpr int kMaxDepth = 64;                 // levels of nesting (a scenario needs about 8)
+constexpr std::size_t kMaxExtraNodes = 100'000;  // nodes beyond one per character of the file
+
+struct TreeLimits {
+  std::size_t nodes = 0, maxNodes = 0;
+};
+
 // yaml-cpp keeps every entry of a mapping that repeats a key, and lookups see
 // only the first: a repeated key would be silently ignored, so refuse it.
-void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path) {
+// Also enforces the TreeLimits.
+void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path, int depth,
+                         TreeLimits& lim) {
+  if (!n.IsSequence() && !n.IsMap()) return;
+  if (depth >= kMaxDepth)
+    throw Error(SourceLocation{file, n.Mark().line + 1, path.empty() ? "(top level)" : path},
+                fmt::format("at most {} levels of nesting", kMaxDepth),
+                "deeper nesting (or an alias inside its own anchor)");
+  lim.nodes += n.size();
+  if (lim.nodes > lim.maxNodes)
+    throw Error(SourceLocation{file, n.Mark().line + 1, path.empty() ? "(top level)" : path},
+                fmt::format("at most {} YAML nodes with aliases expanded (the file's size in characters + {})",
+                            lim.maxNodes, kMaxExtraNodes),
+                "more (aliases that expand to a huge tree?)");
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) rejectDuplicateKeys(n[i], file, fmt::format("{}[{}]", path, i));
-  } else if (n.IsMap()) {
-    std::vector<std::pair<std::string, int>> seen;
+    for (std::size_t i = 0; i < n.size(); ++i)
+      rejectDuplicateKeys(n[i], file, fmt::format("{}[{}]", path, i), depth + 1, lim);
+  } else {
+    std::unordered_map<std::string, int> seen;  // key -> its first line
     for (auto it = n.begin(); it != n.end(); ++it) {
       const std::string k = it->first.Scalar();
       const int line = it->first.Mark().line + 1;
-      for (const auto& [key, first] : seen)
-        if (key == k)
-          throw Error(SourceLocation{file, line, joinPath(path, k)}, "each key once in a mapping",
-                      fmt::format("'{}' again (first on line {})", k, first));
-      seen.emplace_back(k, line);
-      rejectDuplicateKeys(it->second, file, joinPath(path, k));
+      const auto [first, added] = seen.try_emplace(k, line);
+      if (!added)
+        throw Error(SourceLocation{file, line, joinPath(path, k)}, "each key once in a mapping",
+                    fmt::format("'{}' again (first on line {})", k, first->second));
+      rejectDuplicateKeys(it->second, file, joinPath(path, k), depth + 1, lim);
     }
   }
 }
@@ -79,7 +106,9 @@ YamlReader YamlReader::fromString(const std::string& text, const std::string& fi
     YAML::Node root = YAML::Load(text);
     if (!root.IsMap())
       throw Error(SourceLocation{file, 1, "(top level)"}, "a YAML mapping of sections", describe(root));
-    rejectDuplicateKeys(root, file, "");
+    TreeLimits lim;
+    lim.maxNodes = text.size() + kMaxExtraNodes;
+    rejectDuplicateKeys(root, file, "", 0, lim);
     return YamlReader(root, file, "");
   } catch (const YAML::Exception& e) {
     throw Error(SourceLocation{file, e.mark.line + 1, "(syntax)"}, "valid YAML", e.msg);

@@ -26,17 +26,32 @@ ClumpShape build(const YamlReader& node, F&& f) {
   }
 }
 
-int oddCount(const YamlReader& node) {
+// The most spheres a template may have. Building a clump costs time that
+// grows faster than its sphere count: the union's mass properties (an
+// octree, up to 3e7 cells, each tested against the spheres that cut it), the
+// triaxial greedy choice (count x candidates x samples, quadratic) and the
+// STL cover. These caps keep the worst case at seconds; the collinear
+// axisymmetric chain is exact and cheap, so it may have more.
+constexpr long long kMaxAxisymmetricSpheres = 1001;
+constexpr long long kMaxTriaxialSpheres = 101;
+constexpr long long kMaxListSpheres = 200;
+constexpr long long kMaxStlSpheres = 200;
+
+int oddCount(const YamlReader& node, long long maxCount) {
   const YamlReader c = node.child("spheres");
   const long long n = c.asInteger();
-  if (n < 3 || n % 2 == 0 || n > 100001)
-    c.fail("an odd number of spheres >= 3 (a central sphere and one at each tip)", fmt::format("{}", n));
+  if (n < 3 || n % 2 == 0 || n > maxCount)
+    c.fail(fmt::format("an odd number of spheres from 3 to {} (a central sphere and one at each tip)", maxCount),
+           fmt::format("{}", n));
   return static_cast<int>(n);
 }
 
 ClumpShape parseList(const YamlReader& list) {
   if (!list.isSequence() || list.node().size() == 0)
     list.fail("a non-empty list of spheres [x, y, z, r] in metres", YamlReader::describe(list.node()));
+  if (list.node().size() > static_cast<std::size_t>(kMaxListSpheres))
+    list.fail(fmt::format("at most {} spheres in a multi-sphere template", kMaxListSpheres),
+              fmt::format("{}", list.node().size()));
   std::vector<SphereElement> spheres;
   for (const YamlReader& it : list.items()) {
     if (!it.isSequence() || it.node().size() != 4)
@@ -57,7 +72,7 @@ void parseAxisymmetric(const YamlReader& a, ClumpTemplateSpec& spec) {
   if (byRatio && byDiameter)
     a.failKey("diameter", "either aspect_ratio or diameter", "both aspect_ratio and diameter");
   if (!byRatio && !byDiameter) a.fail("aspect_ratio (length / diameter) or diameter", "neither of them");
-  const int count = oddCount(a);
+  const int count = oddCount(a, kMaxAxisymmetricSpheres);
   const double exponent = a.positive("exponent", 2.0);
   if (exponent < 2) a.child("exponent").fail("an exponent >= 2 (below 2 the tips are cusps)", num(exponent));
   const double L = length.meanDiameter();
@@ -87,7 +102,7 @@ void parseTriaxial(const YamlReader& t, ClumpTemplateSpec& spec) {
     t.child("width").fail(fmt::format("a width <= length = {} m (length >= width >= height)", num(L)), num(W));
   if (H > W || !(H < L))
     t.child("height").fail(fmt::format("a height <= width = {} m and below the length", num(W)), num(H));
-  const int count = oddCount(t);
+  const int count = oddCount(t, kMaxTriaxialSpheres);
   spec.shape = build(t, [&] { return triaxialClump(L, W, H, count); });
   spec.size = length;
 }
@@ -100,12 +115,18 @@ void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
   const double scale = s.positive("scale", 1.0);
   const YamlReader countNode = s.child("spheres");
   const long long count = countNode.asInteger();
-  if (count < 1 || count > 100000) countNode.fail("a number of spheres in 1..100000", fmt::format("{}", count));
+  if (count < 1 || count > kMaxStlSpheres)
+    countNode.fail(fmt::format("a number of spheres from 1 to {}", kMaxStlSpheres), fmt::format("{}", count));
   const YamlReader minNode = s.child("min_radius");
   const double minRadius = minNode.asNumber();
   if (!(minRadius >= 0)) minNode.fail("a minimum sphere radius >= 0 in metres", num(minRadius));
   const double fidelity = s.number("fidelity", 0.5);
   if (!(fidelity >= 0 && fidelity <= 1)) s.child("fidelity").fail("a fidelity in [0, 1]", num(fidelity));
+  // Only a regular file: a device (/dev/zero) or a FIFO would be read without end.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    s.child("file").fail("a regular STL file", fmt::format("'{}', which is not a regular file", path.string()));
   TriangleMesh mesh;
   try {
     mesh = readStl(path.string(), scale);

@@ -190,7 +190,9 @@ void Simulation::setup() {
       surfaces_.push_back({PlaneSurface{}, w, wall.material, meshes_.back().get()});
     }
     for (const auto& s : wall.surfaces) surfaces_.push_back({s, w, wall.material, nullptr});
-    if (wall.isMoving()) movingWalls_ = true;
+    // A conveyor leaves the pose alone but its belt velocity follows its
+    // start, stop and motion_stage, so it needs the per-step wall update too.
+    if (wall.isMoving() || wall.motion.hasConveyor()) movingWalls_ = true;
     walls_[w].moving = wall.isMoving();
     if (wall.motionStage.empty()) walls_[w].stageStart = 0;
   }

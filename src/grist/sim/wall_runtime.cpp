@@ -156,12 +156,13 @@ void Simulation::driveWallsSecondHalf() {
   const double h = 0.5 * dt_;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const auto& d = scenario_.walls[w].driven;
-    if (!d || walls_[w].stageStart < 0) continue;  // at rest until its motion_stage begins
+    if (!d) continue;
     WallState& s = walls_[w];
-    // Newton along the axis: external force, weight, and the particles' push.
+    // Newton along the axis: external force, weight, and the particles' push
+    // (kept up to date before its stage too, so the first kick has it).
     s.drivenForce = d->externalForce + (d->gravity ? d->mass * dot(scenario_.gravity, d->axis) : 0.0) +
                     dot(s.force, d->axis);
-    if (d->servo) continue;
+    if (d->servo || s.stageStart < 0) continue;  // at rest until its motion_stage begins
     s.speed += h * s.drivenForce / d->mass;
     if (d->maxSpeed > 0) s.speed = std::clamp(s.speed, -d->maxSpeed, d->maxSpeed);
   }
