@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -202,16 +203,17 @@ std::vector<std::string> YamlReader::keys() const {
 double YamlReader::asNumber() const {
   if (!node_.IsScalar()) fail("a number (SI units)", describe(node_));
   const std::string& s = node_.Scalar();
-  try {
-    std::size_t pos = 0;
-    const double v = std::stod(s, &pos);
-    while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
-    if (pos != s.size()) throw std::invalid_argument("trailing");
-    if (!std::isfinite(v)) fail("a finite number", fmt::format("'{}'", s));
-    return v;
-  } catch (const std::logic_error&) {
-    fail("a number (SI units, no unit suffix)", fmt::format("'{}'", s));
-  }
+  // strtod, not std::stod: stod throws out_of_range for a subnormal result
+  // (7e-310), so a finite double written with "{}" would not read back (rigs
+  // write their motions as YAML); an overflow gives inf, refused below.
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(begin, &end);
+  std::size_t pos = static_cast<std::size_t>(end - begin);
+  while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+  if (end == begin || pos != s.size()) fail("a number (SI units, no unit suffix)", fmt::format("'{}'", s));
+  if (!std::isfinite(v)) fail("a finite number", fmt::format("'{}'", s));
+  return v;
 }
 
 long long YamlReader::asInteger() const {

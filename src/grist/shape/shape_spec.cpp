@@ -16,14 +16,29 @@ std::string num(double v) { return fmt::format("{}", v); }
 
 /// Run a builder; its errors name a parameter, which is reported where that
 /// key stands under `node`.
+/// Sizes at the ends of the double range (1e308, 1e-300) build a grain whose
+/// extent, volume or inertia (~ size^5) is infinite or rounds to 0; such a
+/// grain is refused here, where its keys are, and not later as a size
+/// without a file or as a body of infinite inverse inertia.
 template <class F>
 ClumpShape build(const YamlReader& node, F&& f) {
+  ClumpShape c;
   try {
-    return f();
+    c = f();
   } catch (const Error& e) {
     if (!e.where().file.empty()) throw;
     throw Error(node.locationOf(e.where().key), e.expected(), e.found());
   }
+  const MassProperties& p = c.properties;
+  const Vec3& I = p.principalMoments;
+  const bool finite = std::isfinite(c.referenceSize) && c.referenceSize > 0 && std::isfinite(p.volume) &&
+                      p.volume > 0 && isFinite(I) && I.x > 0 && I.y > 0 && I.z > 0;
+  if (!finite)
+    node.fail("a grain whose size, volume and moments of inertia are finite and non-zero in double precision "
+              "(sizes far from 1e-60..1e60 m are out of range)",
+              fmt::format("size {} m, volume {} m3, moments [{}, {}, {}] m^5 per unit density", num(c.referenceSize),
+                          num(p.volume), num(I.x), num(I.y), num(I.z)));
+  return c;
 }
 
 // The most spheres a template may have. Building a clump costs time that
