@@ -140,8 +140,23 @@ void refuseWithout(const YamlReader& n, const std::string& key, const std::strin
 
 Vec3 unitDirection(const YamlReader& n, const std::string& key, const Vec3& dflt) {
   const Vec3 v = n.vec3(key, dflt);
-  if (!(norm(v) > 0)) n.failKey(key, "a non-zero direction vector", show(v));
-  return normalized(v);
+  // Scaled by its largest component first: |v| overflows for [1e308, 0, 0]
+  // (a zero "unit" vector in the motion the rig writes).
+  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  if (!(m > 0)) n.failKey(key, "a non-zero direction vector", show(v));
+  return normalized(v / m);
+}
+
+// A rig motion's duration, travel / speed, becomes the stop time of the motion
+// it writes: it must be a positive, finite number of seconds (1e-300 m at
+// 1e300 m/s underflows to 0 s, 1e300 m at 1e-300 m/s overflows).
+double travelTime(const YamlReader& n, const std::string& speedKey, const std::string& travelName, double travel,
+                  double speed, const char* unit) {
+  const double t = travel / speed;
+  if (!(t > 0) || !std::isfinite(t))
+    n.failKey(speedKey, fmt::format("a duration {} / {} that is positive and finite", travelName, speedKey),
+              fmt::format("{} {} / {} {}/s = {} s", travel, unit, speed, unit, t));
+  return t;
 }
 
 // ------------------------------------------------------------------ the rigs
@@ -176,6 +191,7 @@ void liftedCylinder(Rig& r) {
   const Vec3 base = n.vec3("base", {0, 0, 0});
   const double speed = positive(n, "lift_speed");
   const double distance = n.positive("lift_distance", h);
+  const double liftTime = travelTime(n, "lift_speed", "lift_distance", distance, speed, "m");
   const std::string st = stage(n, "lift_stage");
   const bool plate = n.boolean("plate", true);
   const double plateR = n.positive("plate_radius", 3 * d);
@@ -191,9 +207,9 @@ void liftedCylinder(Rig& r) {
   side.boundsMin = side.boundsMax = base;
   growByCircle(side, base, z, 0.5 * d);
   growByCircle(side, base + h * z, z, 0.5 * d);
-  side.motion = translate(speed * z, distance / speed);
+  side.motion = translate(speed * z, liftTime);
   side.motionStage = st;
-  growBySweep(side, distance / speed);
+  growBySweep(side, liftTime);
   if (plate) r.disc("plate", base, z, plateR);
 }
 
@@ -234,10 +250,11 @@ HopperCommon hopperCommon(const YamlReader& n, double defaultFloorRadius) {
 
 // A gate under the orifice: a plate of half width `reach` (beyond the
 // orifice) that slides -x by `travel` at the gate speed from its stage on.
-void finishGate(Wall& g, const HopperCommon& c, double travel) {
-  g.motion = translate({-c.gateSpeed, 0, 0}, travel / c.gateSpeed);
+void finishGate(Wall& g, const HopperCommon& c, const YamlReader& n, double travel) {
+  const double t = travelTime(n, "gate_speed", "the gate travel", travel, c.gateSpeed, "m");
+  g.motion = translate({-c.gateSpeed, 0, 0}, t);
   g.motionStage = c.gateStage;
-  growBySweep(g, travel / c.gateSpeed);
+  growBySweep(g, t);
 }
 
 // Plane wedge with a rectangular orifice (seed 004: half angle 25 deg,
@@ -271,7 +288,7 @@ void wedgeHopper(Rig& r) {
     gate.quad({x0 - w, y0 - m, zo}, {x0 + w, y0 - m, zo}, {x0 + w, y1 + m, zo}, {x0 - w, y1 + m, zo});
     Wall& g = r.add("gate", "mesh");
     setMesh(g, std::move(gate));
-    finishGate(g, c, 2 * w);
+    finishGate(g, c, n, 2 * w);
   }
   if (c.floor) r.disc("floor", {x0, 0.5 * (y0 + y1), base.z}, {0, 0, 1}, c.floorRadius);
 }
@@ -304,7 +321,7 @@ void conicalHopper(Rig& r) {
   if (c.gate) {
     // A disc of twice the outlet's radius under it, sliding -x by 2 D.
     Wall& g = r.disc("gate", outlet, z, dOut);
-    finishGate(g, c, 2 * dOut);
+    finishGate(g, c, n, 2 * dOut);
   }
   if (c.floor) r.disc("floor", base, z, c.floorRadius);
 }
@@ -399,9 +416,10 @@ void tiltingPlate(Rig& r) {
   Wall& p = r.add("plate", "mesh");
   setMesh(p, std::move(m));
   const Vec3 point = pivot == "edge" ? centre + hl : centre;
-  p.motion = rotate(a, point, "angular_velocity", rate, 0.0, maxAngle / rate);
+  const double t = travelTime(n, "tilt_rate", "max_angle", maxAngle, rate, "rad");
+  p.motion = rotate(a, point, "angular_velocity", rate, 0.0, t);
   p.motionStage = st;
-  growBySweep(p, maxAngle / rate);
+  growBySweep(p, t);
 }
 
 // Lower plate and a speed- or force-driven piston (seed 001 Fig. 7a: a
@@ -432,7 +450,7 @@ void pistonPress(Rig& r) {
     const double stroke = n.positive("stroke", h0);
     if (!(stroke <= h0))
       n.failKey("stroke", fmt::format("a travel of at most piston_height ({})", h0), fmt::format("{}", stroke));
-    p.motion = translate(-v * z, stroke / v);
+    p.motion = translate(-v * z, travelTime(n, "speed", "stroke", stroke, v, "m"));
   } else {
     refuseWithout(n, "stroke", "with a force-driven piston (it stops where the forces balance)");
     Wall::Driven dr;

@@ -48,8 +48,10 @@ Region parseRegion(const YamlReader& r) {
     g.length = r.positive("length");
     g.base = r.vec3("base", {0, 0, 0});
     const Vec3 ax = r.vec3("axis", {0, 0, 1});
-    if (norm(ax) == 0) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
-    g.axis = normalized(ax);
+    // Scaled by its largest component first: |ax| overflows for [1e308, 0, 0].
+    const double m = std::max({std::abs(ax.x), std::abs(ax.y), std::abs(ax.z)});
+    if (!(m > 0)) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
+    g.axis = normalized(ax / m);
     const Vec3 top = g.base + g.axis * g.length;
     Vec3 ext;
     for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));
@@ -147,9 +149,10 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
   auto quaternion = [](const YamlReader& q) {
     const std::vector<double> v = q.asNumbers();
     if (v.size() != 4) q.fail("a unit quaternion [w, x, y, z] (body to world)", YamlReader::describe(q.node()));
-    const Quat u{v[0], v[1], v[2], v[3]};
-    if (!(u.norm() > 0)) q.fail("a non-zero quaternion", "[0, 0, 0, 0]");
-    return u.normalized();
+    // Scaled by its largest component first: the norm of [1e308, 0, 0, 0] overflows.
+    const double m = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2]), std::abs(v[3])});
+    if (!(m > 0)) q.fail("a non-zero quaternion", "[0, 0, 0, 0]");
+    return Quat{v[0] / m, v[1] / m, v[2] / m, v[3] / m}.normalized();
   };
   const bool sphereTemplate = !s.templates[static_cast<std::size_t>(in.particleTemplate)].isClump();
   for (const char* key : {"orientation", "orientations"})
