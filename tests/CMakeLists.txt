@@ -52,6 +52,8 @@ grist_test(test_drum_energy verification verification/test_drum_energy.cpp)
 grist_test(test_driven_piston verification verification/test_driven_piston.cpp)
 grist_test(test_wall_drag unit unit/test_wall_drag.cpp)
 grist_test(test_rigs unit unit/test_rigs.cpp)
+grist_test(test_fuzz_corpus unit unit/test_fuzz_corpus.cpp)
+target_compile_definitions(test_fuzz_corpus PRIVATE GRIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME cli_interrupt_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_interrupt_resume PROPERTIES LABELS verification)
