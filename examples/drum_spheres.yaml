@@ -1,6 +1,9 @@
 # A 140 mm rotating drum (seed 000) at 20 rpm, 20 % filled with 4 mm beads:
 # the beads settle, then the drum turns; walls.csv gives the drive torque
-# about the axis, the power and the work over time.
+# about the axis, the power and the work over time. A checkpoint is written
+# every 0.5 s of simulated time (the newest two are kept): stop the run with
+# Ctrl-C and `grist run examples/drum_spheres.yaml --resume` continues it bit
+# for bit from the checkpoint written on the way out.
 simulation: {name: drum-spheres, seed: 21, gravity: [0, 0, -9.81], timestep: {auto: 0.25}}
 materials:
   maize: {density: 1250, youngs_modulus: 2.0e7, poisson_ratio: 0.3}
@@ -27,4 +30,6 @@ insert:
 stages:
   - {name: fill, duration: 0.5}
   - {name: rotate, duration: 2.0}
-output: {directory: out/drum-spheres, interval: 0.02, vtk: true, series: [energy, contacts, walls]}
+output:
+  {directory: out/drum-spheres, interval: 0.02, vtk: true, series: [energy, contacts, walls],
+   checkpoint: {interval: 0.5, keep: 2}}

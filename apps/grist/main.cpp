@@ -71,6 +71,7 @@ int run(const std::string& file, const std::string& out, int threads, bool quiet
   if (!from.empty()) {
     sim.restoreCheckpoint(from);
     fmt::print("restarting from {} at t = {:.6g} s (step {})\n", from, sim.time(), sim.steps());
+    std::fflush(stdout);  // before the progress lines on stderr, also when both go to one file
   }
   grist::installStopHandlers();
   const std::string dir = sim.run();
