@@ -1,6 +1,7 @@
 // Per-contact state carried from step to step and across neighbour rebuilds.
 // 64 bytes: one cache line.
 #pragma once
+#include "grist/core/inline.hpp"
 #include "grist/core/vec3.hpp"
 
 namespace grist {
@@ -11,7 +12,7 @@ struct ContactHistory {
   double maxOverlap = 0;  ///< Walton-Braun loading history, m
   double sliding = 0;     ///< 1 while the tangential force sits on the dynamic friction cap
 
-  bool empty() const {
+  GRIST_ALWAYS_INLINE bool empty() const {
     return shear.x == 0 && shear.y == 0 && shear.z == 0 && roll.x == 0 && roll.y == 0 && roll.z == 0 &&
            maxOverlap == 0 && sliding == 0;
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "grist/contact/contact_history.hpp"
+#include "grist/core/inline.hpp"
 #include "grist/contact/contact_model.hpp"
 
 namespace grist {
@@ -35,7 +36,7 @@ inline constexpr double kTwoSqrtFiveSixths = 1.8257418583505538;  // 2 sqrt(5/6)
 
 /// Rotate a history vector into the current tangent plane, keeping its length,
 /// so the spring follows the contact as the pair rotates (LIGGGHTS/LAMMPS practice).
-inline Vec3 projectKeepLength(const Vec3& h, const Vec3& n) {
+GRIST_ALWAYS_INLINE Vec3 projectKeepLength(const Vec3& h, const Vec3& n) {
   const double before = norm2(h);
   if (before == 0) return h;
   Vec3 p = h - n * dot(h, n);
@@ -53,7 +54,7 @@ inline double linearStiffness(const PairParams& p, double mEff) {
 }
 
 template <NormalModel N, TangentialModel T, RollingModel R>
-inline ContactResult evaluateContact(const ContactGeometry& g, const PairParams& p, ContactHistory& h) {
+GRIST_ALWAYS_INLINE ContactResult evaluateContact(const ContactGeometry& g, const PairParams& p, ContactHistory& h) {
   ContactResult out;
   const double d = g.overlap;
   double fn = 0;

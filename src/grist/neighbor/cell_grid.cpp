@@ -32,8 +32,8 @@ void CellGrid::sortByCell(const std::vector<std::uint32_t>& cells, std::vector<s
   for (std::uint32_t c : cells) ++cellStart[c + 1];
   for (std::size_t c = 0; c < nc; ++c) cellStart[c + 1] += cellStart[c];
   order.resize(cells.size());
-  std::vector<std::uint32_t> fill(cellStart.begin(), cellStart.end() - 1);
-  for (std::uint32_t k = 0; k < cells.size(); ++k) order[fill[cells[k]]++] = k;
+  fill_.assign(cellStart.begin(), cellStart.end() - 1);
+  for (std::uint32_t k = 0; k < cells.size(); ++k) order[fill_[cells[k]]++] = k;
 }
 
 }  // namespace grist

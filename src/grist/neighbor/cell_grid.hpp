@@ -44,6 +44,9 @@ class CellGrid {
 
  private:
   static int clampi(int v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : v); }
+  // sortByCell's fill pointers (one per cell), kept between rebuilds rather
+  // than allocated and page-faulted in again each time; not part of the grid.
+  mutable std::vector<std::uint32_t> fill_;
   Vec3 lo_;
   int n_[3] = {1, 1, 1};
   double size_[3] = {1, 1, 1};

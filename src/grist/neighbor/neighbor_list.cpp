@@ -9,6 +9,14 @@
 namespace grist {
 
 namespace {
+// Room for a quarter more pairs than this build needs: the pair count
+// creeps up as a bed compacts, and sizing the per-pair arrays exactly made
+// almost every rebuild allocate them afresh (and page-fault them in).
+template <class T>
+void reserveWithRoom(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 4);
+}
+
 // Forward half stencil: the own cell (partners j > i) and the 13 neighbours
 // with a larger linear cell index, visited in increasing index order so each
 // partner list comes out sorted by j.
@@ -40,7 +48,8 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
                        const std::vector<double>& radius, double skin, NeighborList& list,
                        const std::uint32_t* body) {
   const std::uint32_t n = static_cast<std::uint32_t>(pos.size());
-  std::vector<std::uint32_t> count(n + 1, 0);
+  std::vector<std::uint32_t>& count = list.scratch.count;
+  count.assign(n + 1, 0);
 
   auto scan = [&](std::uint32_t i, auto&& emit) {
     const Vec3 xi = pos[i];
@@ -59,12 +68,13 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   // buffer; blocks are concatenated in particle order, so the list is the
   // same for any thread count.
   list.start.assign(n + 1, 0);
-  std::vector<std::vector<std::uint32_t>> chunks;
+  std::vector<std::vector<std::uint32_t>>& chunks = list.scratch.chunks;
 #pragma omp parallel if (worthThreads(n))
   {
 #pragma omp single
     chunks.resize(static_cast<std::size_t>(omp_get_num_threads()));
     std::vector<std::uint32_t>& mine = chunks[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
     mine.reserve(static_cast<std::size_t>(8) * n / chunks.size() + 16);
 #pragma omp for schedule(static)
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -76,14 +86,21 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   for (std::uint32_t i = 0; i < n; ++i) list.start[i + 1] = list.start[i] + count[i + 1];
   const std::size_t np = list.start[n];
   list.partner.clear();
-  list.partner.reserve(np);
+  reserveWithRoom(list.partner, np);
+  reserveWithRoom(list.reversePair, np);
+  reserveWithRoom(list.reverseSlot, np);
+  reserveWithRoom(list.history, np);
+  reserveWithRoom(list.onFirst, np);
+  reserveWithRoom(list.onSecond, np);
+  // chunks holds exactly this build's threads (resized in the region).
   for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
   // Reverse index, in increasing pair order for each j.
   list.reverseStart.assign(n + 1, 0);
   for (std::uint32_t j : list.partner) ++list.reverseStart[j + 1];
   for (std::uint32_t i = 0; i < n; ++i) list.reverseStart[i + 1] += list.reverseStart[i];
   list.reversePair.resize(np);
-  std::vector<std::uint32_t> fill(list.reverseStart.begin(), list.reverseStart.end() - 1);
+  std::vector<std::uint32_t>& fill = list.scratch.fill;
+  fill.assign(list.reverseStart.begin(), list.reverseStart.end() - 1);
   list.reverseSlot.resize(np);
   for (std::uint32_t p = 0; p < np; ++p) {
     const std::uint32_t k = fill[list.partner[p]]++;
@@ -96,13 +113,12 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   list.onSecond.resize(np);
 }
 
-std::vector<HistoryRecord> collectHistory(const NeighborList& list) {
-  std::vector<HistoryRecord> out;
+void collectHistory(const NeighborList& list, std::vector<HistoryRecord>& out) {
+  out.clear();
   const std::uint32_t n = list.start.empty() ? 0 : static_cast<std::uint32_t>(list.start.size() - 1);
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t p = list.start[i]; p < list.start[i + 1]; ++p)
       if (!list.history[p].empty()) out.push_back({i, list.partner[p], list.history[p]});
-  return out;
 }
 
 void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<std::uint32_t>& oldToNew,
@@ -111,7 +127,8 @@ void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<s
   const std::uint32_t n = static_cast<std::uint32_t>(list.start.size() - 1);
   // Re-key each record by (min, max) of the new indices; the history is
   // defined from the first member's side, so a swap mirrors it.
-  std::vector<HistoryRecord> rekeyed;
+  std::vector<HistoryRecord>& rekeyed = list.scratch.rekeyed;
+  rekeyed.clear();
   rekeyed.reserve(saved.size());
   for (const auto& r : saved) {
     const std::uint32_t a = oldToNew[r.i], b = oldToNew[r.j];
@@ -120,11 +137,14 @@ void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<s
     else rekeyed.push_back({b, a, r.h.mirrored()});
   }
   // Bucket by first index (counting sort), then match against each sorted partner list.
-  std::vector<std::uint32_t> bstart(n + 1, 0);
+  std::vector<std::uint32_t>& bstart = list.scratch.bucketStart;
+  bstart.assign(n + 1, 0);
   for (const auto& r : rekeyed) ++bstart[r.i + 1];
   for (std::uint32_t i = 0; i < n; ++i) bstart[i + 1] += bstart[i];
-  std::vector<std::uint32_t> fill(bstart.begin(), bstart.end() - 1);
-  std::vector<const HistoryRecord*> bucket(rekeyed.size());
+  std::vector<std::uint32_t>& fill = list.scratch.fill;
+  fill.assign(bstart.begin(), bstart.end() - 1);
+  std::vector<const HistoryRecord*>& bucket = list.scratch.bucket;
+  bucket.resize(rekeyed.size());
   for (const auto& r : rekeyed) bucket[fill[r.i]++] = &r;
 #pragma omp parallel for schedule(static) if (worthThreads(n))
   for (std::uint32_t i = 0; i < n; ++i) {

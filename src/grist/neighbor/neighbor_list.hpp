@@ -19,6 +19,12 @@ struct ForceTorque {
   Vec3 force, torque;
 };
 
+/// A contact's history detached from the list, keyed by particle indices.
+struct HistoryRecord {
+  std::uint32_t i, j;
+  ContactHistory h;
+};
+
 struct NeighborList {
   std::vector<std::uint32_t> start;    ///< n+1 offsets
   std::vector<std::uint32_t> partner;  ///< j of each pair
@@ -28,6 +34,16 @@ struct NeighborList {
   /// What pair p puts on i (pair order) and on j (reverse order, slot
   /// reverseSlot[p]): both sides gather contiguous memory, no indirection.
   std::vector<ForceTorque> onFirst, onSecond;
+
+  /// Work arrays of the build and the history transfer, kept between
+  /// rebuilds: allocated afresh, they went back to the OS and page-faulted in
+  /// again at every rebuild (docs/performance.md). Not part of the state.
+  struct Scratch {
+    std::vector<std::uint32_t> count, fill, bucketStart;
+    std::vector<std::vector<std::uint32_t>> chunks;
+    std::vector<HistoryRecord> rekeyed;
+    std::vector<const HistoryRecord*> bucket;
+  } scratch;
 
   std::size_t pairs() const { return partner.size(); }
 };
@@ -39,14 +55,14 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
                        const std::vector<double>& radius, double skin, NeighborList& list,
                        const std::uint32_t* body = nullptr);
 
-/// A contact's history detached from the list, keyed by particle indices.
-struct HistoryRecord {
-  std::uint32_t i, j;
-  ContactHistory h;
-};
-
-/// Non-empty histories of `list`, keyed by the current indices.
-std::vector<HistoryRecord> collectHistory(const NeighborList& list);
+/// Non-empty histories of `list`, keyed by the current indices, into `out`
+/// (cleared first; its capacity is reused).
+void collectHistory(const NeighborList& list, std::vector<HistoryRecord>& out);
+inline std::vector<HistoryRecord> collectHistory(const NeighborList& list) {
+  std::vector<HistoryRecord> out;
+  collectHistory(list, out);
+  return out;
+}
 
 /// Put saved histories back into a freshly built list. `oldToNew` maps the
 /// indices of the records to the new ones (UINT32_MAX: particle removed).

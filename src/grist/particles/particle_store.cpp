@@ -56,38 +56,23 @@ void applyOrder(std::vector<T>& v, const std::vector<std::uint32_t>& order, std:
 }  // namespace
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  {
-    std::vector<std::int64_t> s;
-    applyOrder(id, order, s);
-  }
-  {
-    std::vector<int> s;
-    applyOrder(templateId, order, s);
-    applyOrder(material, order, s);
-  }
-  {
-    std::vector<double> s;
-    applyOrder(radius, order, s);
-    applyOrder(mass, order, s);
-    applyOrder(invMass, order, s);
-    applyOrder(inertia, order, s);
-    applyOrder(invInertia, order, s);
-  }
-  if (!body.empty()) {
-    std::vector<std::uint32_t> sb;
-    applyOrder(body, order, sb);
-  }
-  {
-    std::vector<std::uint64_t> st;
-    applyOrder(touched, order, st);
-  }
-  std::vector<Vec3> s;
-  if (!offset.empty()) applyOrder(offset, order, s);
-  applyOrder(position, order, s);
-  applyOrder(velocity, order, s);
-  applyOrder(omega, order, s);
-  applyOrder(force, order, s);
-  applyOrder(torque, order, s);
+  Scratch& s = scratch_;
+  applyOrder(id, order, s.i64);
+  applyOrder(templateId, order, s.i32);
+  applyOrder(material, order, s.i32);
+  applyOrder(radius, order, s.f64);
+  applyOrder(mass, order, s.f64);
+  applyOrder(invMass, order, s.f64);
+  applyOrder(inertia, order, s.f64);
+  applyOrder(invInertia, order, s.f64);
+  if (!body.empty()) applyOrder(body, order, s.u32);
+  applyOrder(touched, order, s.u64);
+  if (!offset.empty()) applyOrder(offset, order, s.vec);
+  applyOrder(position, order, s.vec);
+  applyOrder(velocity, order, s.vec);
+  applyOrder(omega, order, s.vec);
+  applyOrder(force, order, s.vec);
+  applyOrder(torque, order, s.vec);
 }
 
 }  // namespace grist

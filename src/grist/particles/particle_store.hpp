@@ -31,6 +31,19 @@ struct ParticleStore {
                          std::uint32_t bodyIndex, const Vec3& offsetInBody, const Vec3& x);
   /// Reorder so that new index k holds old element order[k] (order may drop elements).
   void permute(const std::vector<std::uint32_t>& order);
+
+ private:
+  // permute's gather buffers, swapped with the fields and kept: a fresh
+  // allocation each rebuild went back to the OS and page-faulted in again,
+  // a fifth of a settling run's time (docs/performance.md).
+  struct Scratch {
+    std::vector<std::int64_t> i64;
+    std::vector<int> i32;
+    std::vector<double> f64;
+    std::vector<std::uint32_t> u32;
+    std::vector<std::uint64_t> u64;
+    std::vector<Vec3> vec;
+  } scratch_;
 };
 
 }  // namespace grist

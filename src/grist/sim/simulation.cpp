@@ -234,7 +234,9 @@ void Simulation::rebuild() {
   ParticleStore& P = particles_;
   const std::size_t n = P.size();
   // Drop particles that left the domain (counted, reported in results).
-  std::vector<std::uint32_t> kept;
+  RebuildScratch& sc = rebuildScratch_;
+  std::vector<std::uint32_t>& kept = sc.kept;
+  kept.clear();
   kept.reserve(n);
   auto outside = [&](const Vec3& x) {
     return x.x < domainLo_.x || x.y < domainLo_.y || x.z < domainLo_.z || x.x > domainHi_.x ||
@@ -259,21 +261,25 @@ void Simulation::rebuild() {
       if (outside(P.position[i])) ++removed_;
       else kept.push_back(i);
   }
-  std::vector<std::uint32_t> cells(kept.size());
+  std::vector<std::uint32_t>& cells = sc.cells;
+  cells.resize(kept.size());
   for (std::size_t k = 0; k < kept.size(); ++k) cells[k] = grid_.cellOf(P.position[kept[k]]);
-  std::vector<std::uint32_t> sortOrder;
+  std::vector<std::uint32_t>& sortOrder = sc.sortOrder;
   grid_.sortByCell(cells, sortOrder, cellStart_);
-  std::vector<std::uint32_t> order(kept.size());
+  std::vector<std::uint32_t>& order = sc.order;
+  order.resize(kept.size());
   cellOfParticle_.resize(kept.size());
   for (std::size_t k = 0; k < kept.size(); ++k) {
     order[k] = kept[sortOrder[k]];
     cellOfParticle_[k] = cells[sortOrder[k]];
   }
-  std::vector<std::uint32_t> oldToNew(n, kGone);
+  std::vector<std::uint32_t>& oldToNew = sc.oldToNew;
+  oldToNew.assign(n, kGone);
   for (std::uint32_t k = 0; k < order.size(); ++k) oldToNew[order[k]] = k;
 
   // Detach contact histories, reorder the particles, rebuild, re-attach.
-  const std::vector<HistoryRecord> saved = collectHistory(neighbors_);
+  std::vector<HistoryRecord>& saved = sc.saved;
+  collectHistory(neighbors_, saved);
   P.permute(order);
   const std::uint32_t m = static_cast<std::uint32_t>(P.size());
   buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, skin_, neighbors_,

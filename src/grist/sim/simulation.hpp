@@ -203,6 +203,13 @@ class Simulation {
   WallContactList wallContacts_;
   std::vector<Vec3> positionAtBuild_;
   std::vector<std::uint32_t> pairContactsOf_, wallContactsOf_;
+  // rebuild()'s work arrays, kept between rebuilds so they are not
+  // allocated and page-faulted in again every few tens of steps (a fifth of
+  // a settling run's time; docs/performance.md). Not part of the state.
+  struct RebuildScratch {
+    std::vector<std::uint32_t> kept, cells, sortOrder, order, oldToNew;
+    std::vector<HistoryRecord> saved;
+  } rebuildScratch_;
   std::unique_ptr<Inserter> inserter_;
   void (*forceKernel_)(Simulation&) = nullptr;
 
