@@ -25,7 +25,9 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(grist_warnings INTERFACE)
 target_compile_options(grist_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-set(GRIST_OPT_FLAGS -O3)
+# -fno-math-errno: sqrt compiles to the instruction alone, without the
+# branch to the library call that would set errno (grist never reads it).
+set(GRIST_OPT_FLAGS -O3 -fno-math-errno)
 if(GRIST_NATIVE)
   list(APPEND GRIST_OPT_FLAGS -march=native)
 endif()

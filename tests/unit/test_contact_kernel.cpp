@@ -55,6 +55,7 @@ ContactGeometry geometry(double overlap, double rate, const Vec3& vt = {}, const
   g.rollingInertia = 1e-10;
   g.spinInertia = 1e-10;
   g.dt = 1e-4;
+  g.invDt = 1 / g.dt;
   return g;
 }
 
@@ -262,6 +263,7 @@ TEST(ContactKernel, EpsdRollingSpringAndCap) {
   ContactGeometry g = geometry(d, 0, {}, w);
   g.rollingInertia = iR;
   g.dt = 1e-3;
+  g.invDt = 1 / g.dt;
   const double step = kr * 100 * g.dt;
   const int kCap = static_cast<int>(std::ceil(cap / step));  // first step the spring exceeds the cap
   ASSERT_GT(kCap, 3);

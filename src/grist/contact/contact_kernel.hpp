@@ -24,6 +24,7 @@ struct ContactGeometry {
   double rollingInertia = 0;  ///< EPSD I_r (Ai et al. 2011 eq. 21), kg m2
   double spinInertia = 0;  ///< (1/I_i + 1/I_j)^-1, kg m2: limits the constant torque
   double dt = 0;
+  double invDt = 0;  ///< 1 / dt (a multiply in the hot path instead of a division)
 };
 
 struct ContactResult {
@@ -61,9 +62,12 @@ GRIST_ALWAYS_INLINE ContactResult evaluateContact(const ContactGeometry& g, cons
   double kn = 0;        // current normal (tangent) stiffness, for EPSD's k_r and the tangential spring
   double dampKind = 0;  // damping parameter used again by the tangential slot
   double sqrtKnM = 0;   // sqrt(S_n m*), Hertz only
+  // sqrt(R* d): Hertz's stiffness and Mindlin's share it (one root; the
+  // roots and divisions bound the speed of this function).
+  [[maybe_unused]] double sqrtRd = 0;
+  if constexpr (N == NormalModel::HertzMindlin || T == TangentialModel::Mindlin) sqrtRd = std::sqrt(g.radius * d);
   if constexpr (N == NormalModel::HertzMindlin) {
     // seed 002 eq. (1), (6): F = 4/3 E* sqrt(R*) d^3/2 + 2 sqrt(5/6) beta sqrt(S_n m*) d'
-    const double sqrtRd = std::sqrt(g.radius * d);
     kn = 2.0 * p.youngsStar * sqrtRd;
     sqrtKnM = p.sqrtTwoYoungsStar * std::sqrt(sqrtRd * g.mass);  // sqrt(S_n m*) with one root
     fn = (2.0 / 3.0) * kn * d + kTwoSqrtFiveSixths * p.beta * sqrtKnM * g.overlapRate;
@@ -99,7 +103,7 @@ GRIST_ALWAYS_INLINE ContactResult evaluateContact(const ContactGeometry& g, cons
   if constexpr (T != TangentialModel::None) {
     double kt, gammaT;
     if constexpr (T == TangentialModel::Mindlin) {
-      kt = 8.0 * p.shearStar * std::sqrt(g.radius * d);  // seed 002 eq. (8)
+      kt = 8.0 * p.shearStar * sqrtRd;  // seed 002 eq. (8)
     } else {
       kt = p.tangentialRatio * kn;
     }
@@ -140,7 +144,7 @@ GRIST_ALWAYS_INLINE ContactResult evaluateContact(const ContactGeometry& g, cons
     const double w = norm(g.relativeOmega);
     if (w > 0) {
       const double tMax = p.muRolling * fnCap * g.rollingRadius;
-      const double tStop = g.spinInertia * w / g.dt;
+      const double tStop = g.spinInertia * w * g.invDt;
       out.rollingTorque = g.relativeOmega * (-std::min(tMax, tStop) / w);
     }
   } else if constexpr (R == RollingModel::Epsd) {

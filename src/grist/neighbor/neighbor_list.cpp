@@ -90,7 +90,6 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   reserveWithRoom(list.reversePair, np);
   reserveWithRoom(list.reverseSlot, np);
   reserveWithRoom(list.history, np);
-  reserveWithRoom(list.onFirst, np);
   reserveWithRoom(list.onSecond, np);
   // chunks holds exactly this build's threads (resized in the region).
   for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
@@ -109,7 +108,7 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   }
 
   list.history.assign(np, ContactHistory{});
-  list.onFirst.resize(np);
+  list.firstSum.resize(n);
   list.onSecond.resize(np);
 }
 

@@ -31,9 +31,10 @@ struct NeighborList {
   std::vector<std::uint32_t> reverseStart, reversePair;  ///< pairs in which a particle is j
   std::vector<std::uint32_t> reverseSlot;  ///< position of pair p in the reverse order
   std::vector<ContactHistory> history;
-  /// What pair p puts on i (pair order) and on j (reverse order, slot
-  /// reverseSlot[p]): both sides gather contiguous memory, no indirection.
-  std::vector<ForceTorque> onFirst, onSecond;
+  /// What i's own pairs put on it, summed in pair order (one per particle),
+  /// and what pair p puts on j (reverse order, slot reverseSlot[p]), so j
+  /// gathers contiguous memory, no indirection.
+  std::vector<ForceTorque> firstSum, onSecond;
 
   /// Work arrays of the build and the history transfer, kept between
   /// rebuilds: allocated afresh, they went back to the OS and page-faulted in

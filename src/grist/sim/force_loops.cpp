@@ -1,9 +1,10 @@
 // The contact force pass. Two loops, both parallel over particles with no
 // shared writes: (1) each pair in i's half of the neighbour list evaluates its
-// contact and writes what it puts on i into its slot in pair order and what
-// it puts on j into its slot in reverse order; (2) each particle sums its two
-// contiguous runs of slots (always in the same order, so the sum does not
-// depend on the thread count), evaluates its wall contacts and adds gravity.
+// contact, adds what it puts on i to i's running sum (in pair order) and
+// writes what it puts on j into j's slot in reverse order; (2) each particle
+// adds its contiguous run of reverse slots to that sum (always in the same
+// order, so the sum does not depend on the thread count), evaluates its wall
+// contacts and adds gravity.
 #include "grist/core/parallel.hpp"
 #include "grist/sim/force_loops.hpp"
 
@@ -21,7 +22,7 @@ struct ForceLoops {
     NeighborList& L = sim.neighbors_;
     WallContactList& W = sim.wallContacts_;
     const long long n = static_cast<long long>(P.size());
-    const double dt = sim.dt_;
+    const double dt = sim.dt_, invDt = 1.0 / sim.dt_;
     const int nm = sim.materialCount_;
     const PairParams* pairs = sim.pairs_.data();
     const bool minRadius = sim.scenario_.contactModel.rollingRadius == RollingRadius::Minimum;
@@ -39,7 +40,7 @@ struct ForceLoops {
     const std::uint32_t* __restrict partner = L.partner.data();
     const std::uint32_t* __restrict slot = L.reverseSlot.data();
     ContactHistory* __restrict hist = L.history.data();
-    ForceTorque* __restrict onFirst = L.onFirst.data();
+    ForceTorque* __restrict firstSum = L.firstSum.data();
     ForceTorque* __restrict onSecond = L.onSecond.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
 
@@ -49,6 +50,7 @@ struct ForceLoops {
       const double ri = rad[i], mi = mass[i], Ii = inertia[i];
       const int mati = material[i];
       std::uint32_t touching = 0;
+      Vec3 fi, ti;  // what i's own pairs put on it
       for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
         const std::uint32_t j = partner[p];
         const Vec3 d = xi - pos[j];
@@ -57,15 +59,24 @@ struct ForceLoops {
         const double dist2 = norm2(d);
         ContactHistory& h = hist[p];
         if (dist2 >= rs * rs) {
-          onFirst[p] = ForceTorque{};
           onSecond[slot[p]] = ForceTorque{};
           if (!h.empty()) h = ContactHistory{};
           continue;
         }
         ++touching;
         const double dist = std::sqrt(dist2);
+        const double mj = mass[j], Ij = inertia[j];
+        // 1/dist and the harmonic means R*, m* and I* share one division
+        // (the roots and divisions bound this loop's speed): with
+        // r = 1/(dist rs msum isum), each reciprocal is r times the other
+        // factors. Coincident centres take dist = 1 here and the normal +z.
+        const double msum = mi + mj, isum = Ii + Ij;
+        const double rsmi = rs * msum * isum;
+        const double dd = dist > 0 ? dist : 1.0;
+        const double r = 1.0 / (dd * rsmi);
+        const double q = r * dd;  // 1/(rs msum isum)
         ContactGeometry cg;
-        cg.normal = dist > 0 ? d * (1.0 / dist) : Vec3{0, 0, 1};
+        cg.normal = dist > 0 ? d * (r * rsmi) : Vec3{0, 0, 1};
         cg.overlap = rs - dist;
         const double ci = ri - 0.5 * cg.overlap, cj = rj - 0.5 * cg.overlap;
         const Vec3 wj = omg[j];
@@ -75,11 +86,6 @@ struct ForceLoops {
         cg.overlapRate = -vn;
         cg.tangentialVelocity = vrel - cg.normal * vn;
         cg.relativeOmega = wi - wj;
-        const double mj = mass[j], Ij = inertia[j];
-        // The harmonic means R*, m* and I* share one division: 1/(a b c) times
-        // the other two sums gives each reciprocal.
-        const double msum = mi + mj, isum = Ii + Ij;
-        const double q = 1.0 / (rs * msum * isum);
         cg.radius = ri * rj * (q * msum * isum);
         cg.mass = mi * mj * (q * rs * isum);
         if constexpr (R == RollingModel::ConstantTorque) cg.spinInertia = Ii * Ij * (q * rs * msum);
@@ -89,23 +95,22 @@ struct ForceLoops {
           cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
         }
         cg.dt = dt;
+        cg.invDt = invDt;
         const ContactResult res = evaluateContact<N, T, R>(cg, pairs[mati * nm + material[j]], h);
         const Vec3 nxft = cross(cg.normal, res.tangentialForce);
         const Vec3 f = cg.normal * res.normalForce + res.tangentialForce;
-        onFirst[p] = {f, nxft * (-ci) + res.rollingTorque};
+        fi += f;
+        ti += nxft * (-ci) + res.rollingTorque;
         onSecond[slot[p]] = {-f, nxft * (-cj) - res.rollingTorque};
       }
+      firstSum[i] = {fi, ti};
       contactsOf[i] = touching;
     }
 
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
-      Vec3 f = g * mass[i];
-      Vec3 t;
-      for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
-        f += onFirst[p].force;
-        t += onFirst[p].torque;
-      }
+      Vec3 f = g * mass[i] + firstSum[i].force;
+      Vec3 t = firstSum[i].torque;
       const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
       for (std::uint32_t k = r0; k < r1; ++k) {
         f += onSecond[k].force;
@@ -133,6 +138,7 @@ struct ForceLoops {
         cg.rollingInertia = Ii + mi * ri * ri;
         cg.spinInertia = Ii;
         cg.dt = dt;
+        cg.invDt = invDt;
         const ContactResult res = evaluateContact<N, T, R>(cg, pairs[P.material[i] * nm + s.material], W.history[k]);
         const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
         W.force[k] = fw;
