@@ -3,6 +3,9 @@
 // stop that names the step, the particle and the likely cause.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <string>
 
@@ -91,29 +94,37 @@ TEST(RunGuards, BlowUpStopsWithStepParticleAndCause) {
 }
 
 TEST(RunGuards, RunTooLargeForMemoryIsRefusedUpFront) {
-  // 40 million spheres need about 35 GiB by the documented per-sphere and
-  // per-pair figures: more than the machine has; refused before any insertion.
-  const std::string yaml = R"(
-simulation: {name: huge, seed: 1, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
+  // Enough spheres that the documented per-sphere and per-pair figures
+  // exceed 80 % of this machine's memory (1.25 x that): refused before any
+  // insertion. The count limit (5e7 spheres) caps what can be asked for.
+  const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  const double perSphere = grist::kBytesPerSphere + grist::kPairsPerSphere * grist::kBytesPerPair;
+  const double count = std::ceil(1.25 * 0.8 * physical / perSphere);
+  if (count > 5.0e7) GTEST_SKIP() << "this machine's memory fits the largest run the count limit allows";
+  const std::string yaml = fmt::format(R"(
+simulation: {{name: huge, seed: 1, gravity: [0, 0, -9.81], timestep: {{auto: 0.2}}}}
 materials:
-  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
+  glass: {{density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}}
 interactions:
-  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
+  - {{between: [glass, glass], restitution: 0.5, static_friction: 0.5}}
 particles:
-  bead: {material: glass, shape: sphere, diameter: 1.0e-3}
+  bead: {{material: glass, shape: sphere, diameter: 1.0e-3}}
 insert:
-  - {particles: bead, count: 40000000, region: {type: box, min: [0, 0, 0], max: [2, 2, 2]}}
+  - {{particles: bead, count: {:.0f}, region: {{type: box, min: [0, 0, 0], max: [2, 2, 2]}}}}
 stages:
-  - {name: s, duration: 0.01}
-)";
+  - {{name: s, duration: 0.01}}
+)", count);
   const auto scenario = grist::parseScenario(yaml, "huge.yaml");
   const auto d = grist::Simulation::derive(scenario);
-  EXPECT_GT(d.estimatedMemory, 3.0e10);
+  EXPECT_GT(d.estimatedMemory, 0.8 * physical);
   grist::Simulation sim(scenario, {"", 1, false, false});
   try {
     sim.setup();
-    FAIL() << "a 35 GiB run was not refused";
+    FAIL() << "a run estimated at " << d.estimatedMemory / 1073741824.0 << " GiB was not refused";
   } catch (const grist::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos) << e.what();
+    const std::string m = e.what();
+    EXPECT_NE(m.find("GiB"), std::string::npos) << m;
+    EXPECT_NE(m.find("80 % of this machine"), std::string::npos) << m;
+    EXPECT_EQ(sim.particles().size(), 0u);
   }
 }

@@ -44,7 +44,10 @@ struct ForceLoops {
     ForceTorque* __restrict onSecond = L.onSecond.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
 
-#pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
+    // Dynamic: the pairs per particle vary (a bed's bottom against falling
+    // grains), and every item writes only its own slots, so the schedule
+    // cannot change the result.
+#pragma omp parallel for schedule(dynamic, 512) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long i = 0; i < n; ++i) {
       const Vec3 xi = pos[i], vi = vel[i], wi = omg[i];
       const double ri = rad[i], mi = mass[i], Ii = inertia[i];
