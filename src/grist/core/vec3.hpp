@@ -38,6 +38,13 @@ inline Vec3 normalized(const Vec3& a) {
   const double n = norm(a);
   return n > 0 ? a / n : Vec3{};
 }
+/// Unit vector along a, or zero for a zero vector. Divided by its largest
+/// component first: |a| overflows for [1e308, 0, 0] (normalized() would give
+/// zero) and underflows for [1e-200, 0, 0]. For user-given directions.
+inline Vec3 directionOf(const Vec3& a) {
+  const double m = std::fmax(std::fabs(a.x), std::fmax(std::fabs(a.y), std::fabs(a.z)));
+  return m > 0 ? normalized(a / m) : Vec3{};
+}
 constexpr Vec3 cwiseMin(const Vec3& a, const Vec3& b) {
   return {a.x < b.x ? a.x : b.x, a.y < b.y ? a.y : b.y, a.z < b.z ? a.z : b.z};
 }

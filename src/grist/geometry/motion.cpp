@@ -21,11 +21,9 @@ using Component = WallMotion::Component;
 Vec3 direction(const YamlReader& node, const std::string& key) {
   const YamlReader c = node.child(key);
   const Vec3 v = c.asVec3();
-  // Scaled by its largest component first: |v| overflows for [1e308, 0, 0]
-  // (giving a zero "unit" vector) and underflows for [1e-200, 0, 0].
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m > 0)) c.fail("a non-zero direction vector", show(v));
-  return normalized(v / m);
+  const Vec3 u = directionOf(v);
+  if (!(norm2(u) > 0)) c.fail("a non-zero direction vector", show(v));
+  return u;
 }
 
 void parseStartStop(const YamlReader& node, Component& c) {

@@ -140,11 +140,9 @@ void refuseWithout(const YamlReader& n, const std::string& key, const std::strin
 
 Vec3 unitDirection(const YamlReader& n, const std::string& key, const Vec3& dflt) {
   const Vec3 v = n.vec3(key, dflt);
-  // Scaled by its largest component first: |v| overflows for [1e308, 0, 0]
-  // (a zero "unit" vector in the motion the rig writes).
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m > 0)) n.failKey(key, "a non-zero direction vector", show(v));
-  return normalized(v / m);
+  const Vec3 u = directionOf(v);
+  if (!(norm2(u) > 0)) n.failKey(key, "a non-zero direction vector", show(v));
+  return u;
 }
 
 // A rig motion's duration, travel / speed, becomes the stop time of the motion

@@ -19,11 +19,9 @@ std::string show(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v
 // because every surface query assumes unit vectors.
 Vec3 direction(const YamlReader& node, const std::string& key, const Vec3* dflt = nullptr) {
   const Vec3 v = dflt ? node.vec3(key, *dflt) : node.vec3(key);
-  // Scaled by its largest component first: |v| overflows for [1e308, 0, 0]
-  // (giving a zero "unit" vector) and underflows for [1e-200, 0, 0].
-  const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  if (!(m > 0)) node.failKey(key, "a non-zero direction vector", show(v));
-  return normalized(v / m);
+  const Vec3 u = directionOf(v);
+  if (!(norm2(u) > 0)) node.failKey(key, "a non-zero direction vector", show(v));
+  return u;
 }
 
 // A required number >= 0 (positive() covers the strictly positive case).

@@ -48,10 +48,8 @@ Region parseRegion(const YamlReader& r) {
     g.length = r.positive("length");
     g.base = r.vec3("base", {0, 0, 0});
     const Vec3 ax = r.vec3("axis", {0, 0, 1});
-    // Scaled by its largest component first: |ax| overflows for [1e308, 0, 0].
-    const double m = std::max({std::abs(ax.x), std::abs(ax.y), std::abs(ax.z)});
-    if (!(m > 0)) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
-    g.axis = normalized(ax / m);
+    g.axis = directionOf(ax);
+    if (!(norm2(g.axis) > 0)) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
     const Vec3 top = g.base + g.axis * g.length;
     Vec3 ext;
     for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));
