@@ -28,9 +28,14 @@ class RandomStream {
     s << engine_;
     return s.str();
   }
-  void setState(const std::string& text) {
+  /// False (the stream unchanged) where `text` is not a state() of this engine.
+  bool setState(const std::string& text) {
     std::istringstream s(text);
-    s >> engine_;
+    std::mt19937_64 e;
+    s >> e;
+    if (s.fail()) return false;
+    engine_ = e;
+    return true;
   }
 
  private:

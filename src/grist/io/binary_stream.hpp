@@ -61,7 +61,7 @@ class BinaryReader {
     const auto n = pod<std::uint64_t>();
     if (n > static_cast<std::uint64_t>(end_ - p_) / sizeof(T)) fail("an array longer than the file");
     std::vector<T> v(n);
-    std::memcpy(v.data(), p_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), p_, n * sizeof(T));  // data() may be null when empty
     p_ += n * sizeof(T);
     return v;
   }

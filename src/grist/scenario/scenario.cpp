@@ -16,8 +16,6 @@ namespace grist {
 
 namespace {
 
-constexpr long long kMaxParticles = 50'000'000;  // refuse counts that cannot fit a machine
-
 /// Bodies an insertion places that are known when the scenario is read:
 /// its count (also a rate insertion's cap), its explicit positions, or for a
 /// mass insertion the mass over the template's mean body mass.

@@ -15,6 +15,10 @@
 
 namespace grist {
 
+/// The most bodies one run may plan or hold: larger counts are refused with
+/// an error that names this limit (they cannot fit a machine).
+inline constexpr long long kMaxParticles = 50'000'000;
+
 struct Region {
   enum class Kind { Box, Cylinder } kind = Kind::Box;
   Vec3 min, max;           ///< box corners, or the bounding box of the cylinder

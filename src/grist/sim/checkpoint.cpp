@@ -12,7 +12,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -151,6 +153,48 @@ std::string Simulation::newestCheckpoint() const {
   return all.empty() ? "" : all.back().string();
 }
 
+void Simulation::checkRestoredBodies(const BinaryReader& r) const {
+  const ParticleStore& P = particles_;
+  const BodyStore& B = bodies_;
+  if (!(std::isfinite(time_) && time_ >= 0) || steps_ < 0 || rebuilds_ < 0 || removed_ < 0 || nextId_ < 0)
+    r.fail("a clock or counter out of range (negative or not finite)");
+  // The time step is derived from the scenario, whose text the header matched.
+  if (dt_ != derived_.timestep)
+    r.fail(fmt::format("a time step of {} s where the scenario gives {} s", dt_, derived_.timestep));
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  // Spheres (multi-sphere centres of mass) outside the domain are removed at
+  // each build, and a sphere moves less than half the skin between builds;
+  // anything a domain's width outside is corrupt (and would overflow the
+  // cell index).
+  const Vec3 span = domainHi_ - domainLo_;
+  const Vec3 lo = domainLo_ - span, hi = domainHi_ + span;
+  auto inBox = [&](const Vec3& x) {
+    return x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y && x.z <= hi.z;
+  };
+  const double rMax = 0.5 * maxDiameter_ * (1 + 1e-12);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!(positive(P.radius[i]) && P.radius[i] <= rMax))
+      r.fail(fmt::format("sphere {}: radius {} m outside (0, {}] m, the templates' largest", i, P.radius[i], rMax));
+    if (!positive(P.mass[i]) || !positive(P.invMass[i]) || !positive(P.inertia[i]) || !positive(P.invInertia[i]))
+      r.fail(fmt::format("sphere {}: a mass or inertia that is not positive and finite", i));
+    if (!inBox(positionAtBuild_[i]) || !inBox(P.position[i]))
+      r.fail(fmt::format("sphere {}: a position outside the domain", i));
+    if (!isFinite(P.velocity[i]) || !isFinite(P.omega[i]) || !isFinite(P.force[i]) || !isFinite(P.torque[i]) ||
+        (rigid_ && !isFinite(P.offset[i])))
+      r.fail(fmt::format("sphere {}: a velocity, force or offset that is not finite", i));
+  }
+  for (std::size_t b = 0; b < B.size(); ++b) {
+    const Quat& q = B.orientation[b];
+    if (!positive(B.mass[b]) || !positive(B.invMass[b]) || !isFinite(B.position[b]) || !isFinite(B.velocity[b]) ||
+        !isFinite(B.angularMomentum[b]) || !isFinite(B.omega[b]) || !isFinite(B.force[b]) || !isFinite(B.torque[b]) ||
+        !(std::abs(q.norm() - 1) < 1e-6))
+      r.fail(fmt::format("body {}: a mass, pose or velocity out of range (or not a unit orientation)", b));
+    for (int a = 0; a < 3; ++a)
+      if (!positive(B.inertia[b][a]) || !positive(B.invInertia[b][a]))
+        r.fail(fmt::format("body {}: a principal moment that is not positive and finite", b));
+  }
+}
+
 void Simulation::restoreCheckpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(SourceLocation{path, 0, "(checkpoint)"}, "a readable checkpoint file", "a file that cannot be opened");
@@ -229,6 +273,7 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
     if (t < 0 || static_cast<std::size_t>(t) >= scenario_.templates.size()) r.fail("a template index out of range");
   for (int m : P.material)
     if (m < 0 || m >= materialCount_) r.fail("a material index out of range");
+  checkRestoredBodies(r);
 
   // The neighbour list from the positions it was built at: same order, same pairs.
   cellOfParticle_.resize(n);
@@ -245,15 +290,33 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   restoreVec(r, neighbors_.history, neighbors_.pairs(), "pair histories");
   WallContactList& W = wallContacts_;
   restoreVec(r, W.start, n + 1, "wall candidate offsets");
+  if (W.start.front() != 0 || !std::is_sorted(W.start.begin(), W.start.end()))
+    r.fail("wall candidate offsets that do not start at 0 and grow");
   const std::size_t nw = W.start.back();
   restoreVec(r, W.surface, nw, "wall candidates");
   restoreVec(r, W.triangle, nw, "wall triangles");
   restoreVec(r, W.history, nw, "wall histories");
-  for (std::uint32_t s : W.surface)
-    if (s >= surfaces_.size()) r.fail("a wall surface index out of range");
+  for (std::size_t k = 0; k < nw; ++k) {
+    if (W.surface[k] >= surfaces_.size()) r.fail("a wall surface index out of range");
+    const MeshIndex* mesh = surfaces_[W.surface[k]].mesh;
+    if (mesh ? W.triangle[k] >= mesh->triangleCount() : W.triangle[k] != WallContactList::kNoTriangle)
+      r.fail("a wall candidate's triangle index out of range");
+  }
   W.force.assign(nw, Vec3{});
   W.point.assign(nw, Vec3{});
   restoreVec(r, walls_, scenario_.walls.size(), "walls");
+  for (const WallState& w : walls_) {
+    // Copied as bytes: a bool other than 0 or 1 must not be read as a bool.
+    std::uint8_t moving = 0;
+    std::memcpy(&moving, &w.moving, 1);
+    const bool finite = isFinite(w.pose.translation) && std::abs(w.pose.rotation.norm() - 1) < 1e-6 &&
+                        isFinite(w.poseAtBuild.translation) && std::abs(w.poseAtBuild.rotation.norm() - 1) < 1e-6 &&
+                        isFinite(w.velocity.linear) && isFinite(w.velocity.angular) && isFinite(w.velocity.point) &&
+                        isFinite(w.surfaceVelocity) && std::isfinite(w.stageStart) && std::isfinite(w.travel) &&
+                        std::isfinite(w.speed) && std::isfinite(w.drivenForce) && std::isfinite(w.work) &&
+                        std::isfinite(w.massProcessed);
+    if (moving > 1 || !finite) r.fail("a wall state out of range (a pose that is not rigid, or values not finite)");
+  }
   inserter_->restore(r);
   RunState& rs = runState_;
   rs.stage = r.pod<std::uint64_t>();

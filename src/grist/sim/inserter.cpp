@@ -165,13 +165,18 @@ void Inserter::restore(BinaryReader& r) {
   total_ = r.pod<std::int64_t>();
   if (r.pod<std::uint64_t>() != states_.size()) r.fail("a different number of insertions than the scenario has");
   for (auto& s : states_) {
-    s.rng.setState(r.str());
+    if (!s.rng.setState(r.str())) r.fail("an insertion's random stream that does not read back");
     s.done = r.pod<std::int64_t>();
     s.massDone = r.pod<double>();
     s.finished = r.pod<std::uint8_t>() != 0;
     s.lastBatch = r.pod<double>();
     s.deficit = r.pod<std::int64_t>();
+    // Counts within the particle limit; the batch clock finite.
+    if (s.done < 0 || s.deficit < 0 || s.done > kMaxParticles || s.deficit > kMaxParticles ||
+        !(std::isfinite(s.massDone) && s.massDone >= 0) || !std::isfinite(s.lastBatch))
+      r.fail("an insertion's progress out of range");
   }
+  if (total_ < 0 || total_ > kMaxParticles) r.fail("an inserted-particle count out of range");
   hash_.clear();
 }
 

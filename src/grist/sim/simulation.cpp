@@ -175,6 +175,7 @@ void Simulation::setup() {
     if (t.isClump()) rigid_ = true;
   }
   skin_ = scenario_.skinFraction * dmax;
+  maxDiameter_ = dmax;
   walls_.assign(scenario_.walls.size(), WallState{});
   surfaces_.clear();
   meshes_.clear();

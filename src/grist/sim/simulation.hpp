@@ -20,6 +20,9 @@
 
 namespace grist {
 
+class BinaryReader;
+
+
 class Inserter;
 class OutputWriter;
 
@@ -154,6 +157,14 @@ class Simulation {
   std::string checkpointBytes() const;
   void restoreCheckpointBytes(const std::string& bytes, const std::string& what);
 
+ private:
+  /// Refuse a checkpoint whose particles, bodies or clock grist could not
+  /// have written (checkpoint.cpp): a crafted or buggy file must not crash
+  /// the run or leave it silently wrong.
+  void checkRestoredBodies(const BinaryReader& r) const;
+
+ public:
+
   /// results.json of the last run(), as text.
   const std::string& lastResults() const { return lastResults_; }
 
@@ -215,6 +226,7 @@ class Simulation {
 
   Vec3 domainLo_, domainHi_;
   double skin_ = 0;
+  double maxDiameter_ = 0;  ///< largest sphere (element) diameter of the templates, m
   double dt_ = 0;
   double time_ = 0;
   double kinetic_ = 0;
