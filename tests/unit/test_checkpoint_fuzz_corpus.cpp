@@ -1,0 +1,110 @@
+// The checkpoint reader under fuzzing (fuzz/fuzz_checkpoint.cpp,
+// docs/fuzzing.md): every kept fuzzer input (tests/fuzz_corpus_checkpoint/)
+// either restores a state that runs, or is refused with a grist::Error naming
+// the checkpoint; and payloads with a valid checksum but values grist cannot
+// have written are refused with what is wrong.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "checkpoint_case.hpp"
+
+namespace fs = std::filesystem;
+using namespace grist::fuzz;
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A valid payload of the spheres scenario after some steps.
+std::string validPayload(grist::Simulation& sim) {
+  sim.setup();
+  for (int n = 0; n < 7; ++n) sim.step();
+  return sim.checkpointBytes().substr(kHeader);
+}
+
+template <class T>
+void put(std::string& payload, std::size_t offset, T v) {
+  std::memcpy(payload.data() + offset, &v, sizeof(T));
+}
+
+// The payload (with a matching header) must be refused, naming every fragment.
+void expectRefused(const std::string& payload, const std::vector<std::string>& fragments) {
+  grist::Simulation sim(scenario(0), quiet());
+  try {
+    sim.restoreCheckpointBytes(withHeader(scenario(0), payload), "fuzz.grist");
+    FAIL() << "accepted";
+  } catch (const grist::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("fuzz.grist"), std::string::npos) << m;
+    for (const auto& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "no '" << f << "' in: " << m;
+  }
+}
+
+}  // namespace
+
+TEST(CheckpointFuzzCorpus, EveryInputRestoresOrIsRefusedWithAGristError) {
+  fs::current_path(GRIST_SOURCE_DIR);
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator("tests/fuzz_corpus_checkpoint"))
+    if (e.is_regular_file()) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 10u);
+  std::size_t restored = 0, refused = 0;
+  for (const auto& f : files) {
+    const std::string bytes = readFile(f);
+    try {
+      restoreAndRun(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      ++restored;
+    } catch (const grist::Error& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("fuzz.grist"), std::string::npos) << f << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << f << ": an exception other than grist::Error: " << e.what();
+    }
+  }
+  EXPECT_GT(restored, 0u);
+  EXPECT_GT(refused, 0u);
+  std::cout << files.size() << " inputs: " << restored << " restored and ran, " << refused << " refused\n";
+}
+
+TEST(CheckpointFuzzCorpus, ValidChecksumButImpossibleValuesAreRefused) {
+  fs::current_path(GRIST_SOURCE_DIR);
+  grist::Simulation sim(scenario(0), quiet());
+  const std::string good = validPayload(sim);
+  const std::size_t n = sim.particles().size();
+  ASSERT_GT(n, 0u);
+  {  // the unchanged payload restores
+    grist::Simulation again(scenario(0), quiet());
+    EXPECT_NO_THROW(again.restoreCheckpointBytes(withHeader(scenario(0), good), "fuzz.grist"));
+  }
+  // Payload layout (docs/checkpoint.md): time, steps, dt, rebuilds, removed,
+  // next id, kinetic energy (7 x 8 bytes), then the particle arrays, each as
+  // a u64 count and its values: id (8 B), template (4 B), material (4 B), radius.
+  std::string p = good;
+  put(p, 0, std::numeric_limits<double>::quiet_NaN());
+  expectRefused(p, {"a clock or counter out of range"});
+  p = good;
+  put(p, 16, 2 * sim.dt());
+  expectRefused(p, {"a time step of", "where the scenario gives"});
+  const std::size_t radius0 = 56 + (8 + 8 * n) + (8 + 4 * n) + (8 + 4 * n) + 8;
+  p = good;
+  put(p, radius0, 1.0);
+  expectRefused(p, {"sphere 0: radius 1 m outside"});
+  p = good;
+  put(p, radius0, -1.0e-3);
+  expectRefused(p, {"sphere 0: radius"});
+}
