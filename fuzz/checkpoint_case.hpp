@@ -66,7 +66,7 @@ inline const grist::Scenario& scenario(int k) {
   return s[k];
 }
 
-inline constexpr std::size_t kHeader = 40;  // docs/checkpoint.md: 8 + 4 + 4 + 8 + 8 + 8 bytes
+inline constexpr std::size_t kHeader = grist::kCheckpointHeaderBytes;
 
 // The payload with the header a writer would have put in front of it.
 inline std::string withHeader(const grist::Scenario& s, const std::string& payload) {

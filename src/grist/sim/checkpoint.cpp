@@ -30,7 +30,7 @@ namespace grist {
 namespace {
 constexpr char kMagic[8] = {'G', 'R', 'I', 'S', 'T', 'C', 'K', 'P'};
 constexpr std::uint32_t kVersion = 1;
-constexpr std::size_t kHeader = 8 + 4 + 4 + 8 + 8 + 8;
+constexpr std::size_t kHeader = kCheckpointHeaderBytes;
 
 volatile std::sig_atomic_t gStop = 0;
 extern "C" void onStopSignal(int) { gStop = 1; }

@@ -22,6 +22,10 @@ namespace grist {
 
 class BinaryReader;
 
+/// Checkpoint header (docs/checkpoint.md): magic 8, version 4, reserved 4,
+/// scenario hash 8, payload length 8, payload checksum 8 bytes.
+inline constexpr std::size_t kCheckpointHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
+
 
 class Inserter;
 class OutputWriter;
