@@ -53,20 +53,7 @@ std::vector<std::uint32_t> BodyStore::compact(const std::vector<std::uint8_t>& k
   std::uint32_t k = 0;
   for (std::size_t b = 0; b < size(); ++b)
     if (keep[b]) map[b] = k++;
-  keepOnly(id, keep);
-  keepOnly(templateId, keep);
-  keepOnly(mass, keep);
-  keepOnly(invMass, keep);
-  keepOnly(inertia, keep);
-  keepOnly(invInertia, keep);
-  keepOnly(position, keep);
-  keepOnly(velocity, keep);
-  keepOnly(orientation, keep);
-  keepOnly(angularMomentum, keep);
-  keepOnly(omega, keep);
-  keepOnly(force, keep);
-  keepOnly(torque, keep);
-  keepOnly(touched, keep);
+  forEachArray(*this, [&](const char*, auto& v) { keepOnly(v, keep); });
   return map;
 }
 

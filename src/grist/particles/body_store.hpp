@@ -26,6 +26,25 @@ struct BodyStore {
   std::vector<std::uint32_t> elementStart, elements;
 
   std::size_t size() const { return id.size(); }
+  /// Every per-body state array, in checkpoint order, as f(name, array): the
+  /// one list that compact() and the checkpoint walk.
+  template <class Self, class F>
+  static void forEachArray(Self& s, F&& f) {
+    f("body ids", s.id);
+    f("body templates", s.templateId);
+    f("body masses", s.mass);
+    f("body inverse masses", s.invMass);
+    f("body inertias", s.inertia);
+    f("body inverse inertias", s.invInertia);
+    f("body positions", s.position);
+    f("body velocities", s.velocity);
+    f("body orientations", s.orientation);
+    f("body angular momenta", s.angularMomentum);
+    f("body angular velocities", s.omega);
+    f("body forces", s.force);
+    f("body torques", s.torque);
+    f("body wall marks", s.touched);
+  }
   std::size_t add(std::int64_t bid, int templ, double m, const Vec3& principal, const Vec3& x, const Quat& q,
                   const Vec3& v, const Vec3& w);
   /// Keep bodies with keep[b] != 0 in order; returns old -> new index (UINT32_MAX when dropped).

@@ -1,5 +1,8 @@
 #include "grist/particles/particle_store.hpp"
 
+#include <tuple>
+#include <type_traits>
+
 #include "grist/core/constants.hpp"
 
 namespace grist {
@@ -56,23 +59,11 @@ void applyOrder(std::vector<T>& v, const std::vector<std::uint32_t>& order, std:
 }  // namespace
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  Scratch& s = scratch_;
-  applyOrder(id, order, s.i64);
-  applyOrder(templateId, order, s.i32);
-  applyOrder(material, order, s.i32);
-  applyOrder(radius, order, s.f64);
-  applyOrder(mass, order, s.f64);
-  applyOrder(invMass, order, s.f64);
-  applyOrder(inertia, order, s.f64);
-  applyOrder(invInertia, order, s.f64);
-  if (!body.empty()) applyOrder(body, order, s.u32);
-  applyOrder(touched, order, s.u64);
-  if (!offset.empty()) applyOrder(offset, order, s.vec);
-  applyOrder(position, order, s.vec);
-  applyOrder(velocity, order, s.vec);
-  applyOrder(omega, order, s.vec);
-  applyOrder(force, order, s.vec);
-  applyOrder(torque, order, s.vec);
+  const std::size_t n = size();
+  forEachArray(*this, [&](const char*, auto& v, bool) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if (v.size() == n) applyOrder(v, order, std::get<std::vector<T>>(scratch_));  // empty when not used
+  });
 }
 
 }  // namespace grist

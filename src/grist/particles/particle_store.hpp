@@ -3,6 +3,7 @@
 // in space are neighbours in memory; `id` keeps the identity a user sees.
 #pragma once
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "grist/core/vec3.hpp"
@@ -32,18 +33,38 @@ struct ParticleStore {
   /// Reorder so that new index k holds old element order[k] (order may drop elements).
   void permute(const std::vector<std::uint32_t>& order);
 
+  /// Every per-sphere array, in checkpoint order, as f(name, array,
+  /// multiSphereOnly): the one list that permute() and the checkpoint walk,
+  /// so a new field cannot be left out of either. Multi-sphere-only arrays
+  /// are empty in a run of spheres.
+  template <class Self, class F>
+  static void forEachArray(Self& s, F&& f) {
+    f("ids", s.id, false);
+    f("templates", s.templateId, false);
+    f("materials", s.material, false);
+    f("radii", s.radius, false);
+    f("masses", s.mass, false);
+    f("inverse masses", s.invMass, false);
+    f("inertias", s.inertia, false);
+    f("inverse inertias", s.invInertia, false);
+    f("positions", s.position, false);
+    f("velocities", s.velocity, false);
+    f("angular velocities", s.omega, false);
+    f("forces", s.force, false);
+    f("torques", s.torque, false);
+    f("wall marks", s.touched, false);
+    f("body indices", s.body, true);
+    f("body offsets", s.offset, true);
+  }
+
  private:
-  // permute's gather buffers, swapped with the fields and kept: a fresh
-  // allocation each rebuild went back to the OS and page-faulted in again,
-  // a fifth of a settling run's time (docs/performance.md).
-  struct Scratch {
-    std::vector<std::int64_t> i64;
-    std::vector<int> i32;
-    std::vector<double> f64;
-    std::vector<std::uint32_t> u32;
-    std::vector<std::uint64_t> u64;
-    std::vector<Vec3> vec;
-  } scratch_;
+  // permute's gather buffers, one per element type, swapped with the fields
+  // and kept: a fresh allocation each rebuild went back to the OS and
+  // page-faulted in again, a fifth of a settling run's time
+  // (docs/performance.md).
+  std::tuple<std::vector<std::int64_t>, std::vector<int>, std::vector<double>, std::vector<std::uint32_t>,
+             std::vector<std::uint64_t>, std::vector<Vec3>>
+      scratch_;
 };
 
 }  // namespace grist

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "grist/io/atomic_file.hpp"
 #include "grist/io/binary_stream.hpp"
@@ -39,6 +40,26 @@ template <class T>
 void restoreVec(BinaryReader& r, std::vector<T>& v, std::size_t expected, const char* what) {
   v = r.vec<T>();
   if (v.size() != expected) r.fail(fmt::format("{} of {} entries where {} were expected", what, v.size(), expected));
+}
+
+// A store's arrays in its forEachArray order: the first sets the count, the
+// others must match expected(multiSphereOnly, count). Returns the count.
+template <class Store, class Expected>
+std::size_t restoreStore(BinaryReader& r, Store& s, Expected&& expected) {
+  std::size_t count = 0;
+  bool first = true;
+  auto one = [&](const char* name, auto& v, bool multiSphereOnly = false) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if (first) {
+      v = r.vec<T>();
+      count = v.size();
+      first = false;
+    } else {
+      restoreVec(r, v, expected(multiSphereOnly, count), name);
+    }
+  };
+  Store::forEachArray(s, one);
+  return count;
 }
 }  // namespace
 
@@ -62,38 +83,9 @@ std::string Simulation::checkpointBytes() const {
   w.pod<std::int64_t>(removed_);
   w.pod<std::int64_t>(nextId_);
   w.pod(kinetic_);
-  w.vec(P.id);
-  w.vec(P.templateId);
-  w.vec(P.material);
-  w.vec(P.radius);
-  w.vec(P.mass);
-  w.vec(P.invMass);
-  w.vec(P.inertia);
-  w.vec(P.invInertia);
-  w.vec(P.position);
-  w.vec(P.velocity);
-  w.vec(P.omega);
-  w.vec(P.force);
-  w.vec(P.torque);
-  w.vec(P.touched);
-  w.vec(P.body);
-  w.vec(P.offset);
+  ParticleStore::forEachArray(P, [&](const char*, const auto& v, bool) { w.vec(v); });
   w.vec(positionAtBuild_);
-  const BodyStore& B = bodies_;
-  w.vec(B.id);
-  w.vec(B.templateId);
-  w.vec(B.mass);
-  w.vec(B.invMass);
-  w.vec(B.inertia);
-  w.vec(B.invInertia);
-  w.vec(B.position);
-  w.vec(B.velocity);
-  w.vec(B.orientation);
-  w.vec(B.angularMomentum);
-  w.vec(B.omega);
-  w.vec(B.force);
-  w.vec(B.torque);
-  w.vec(B.touched);
+  BodyStore::forEachArray(bodies_, [&](const char*, const auto& v) { w.vec(v); });
   w.vec(neighbors_.history);
   w.vec(wallContacts_.start);
   w.vec(wallContacts_.surface);
@@ -233,40 +225,14 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   removed_ = r.pod<std::int64_t>();
   nextId_ = r.pod<std::int64_t>();
   kinetic_ = r.pod<double>();
-  P.id = r.vec<std::int64_t>();
-  const std::size_t n = P.id.size();
-  restoreVec(r, P.templateId, n, "templates");
-  restoreVec(r, P.material, n, "materials");
-  restoreVec(r, P.radius, n, "radii");
-  restoreVec(r, P.mass, n, "masses");
-  restoreVec(r, P.invMass, n, "inverse masses");
-  restoreVec(r, P.inertia, n, "inertias");
-  restoreVec(r, P.invInertia, n, "inverse inertias");
-  restoreVec(r, P.position, n, "positions");
-  restoreVec(r, P.velocity, n, "velocities");
-  restoreVec(r, P.omega, n, "angular velocities");
-  restoreVec(r, P.force, n, "forces");
-  restoreVec(r, P.torque, n, "torques");
-  restoreVec(r, P.touched, n, "wall marks");
-  restoreVec(r, P.body, rigid_ ? n : 0, "body indices");
-  restoreVec(r, P.offset, rigid_ ? n : 0, "body offsets");
+  // Every array has as many entries as the first (ids); multi-sphere-only
+  // ones are empty in a run of spheres.
+  const std::size_t n = restoreStore<ParticleStore>(r, P, [&](bool multiSphereOnly, std::size_t count) {
+    return multiSphereOnly && !rigid_ ? 0 : count;
+  });
   restoreVec(r, positionAtBuild_, n, "build positions");
   BodyStore& B = bodies_;
-  B.id = r.vec<std::int64_t>();
-  const std::size_t nb = B.id.size();
-  restoreVec(r, B.templateId, nb, "body templates");
-  restoreVec(r, B.mass, nb, "body masses");
-  restoreVec(r, B.invMass, nb, "body inverse masses");
-  restoreVec(r, B.inertia, nb, "body inertias");
-  restoreVec(r, B.invInertia, nb, "body inverse inertias");
-  restoreVec(r, B.position, nb, "body positions");
-  restoreVec(r, B.velocity, nb, "body velocities");
-  restoreVec(r, B.orientation, nb, "body orientations");
-  restoreVec(r, B.angularMomentum, nb, "body angular momenta");
-  restoreVec(r, B.omega, nb, "body angular velocities");
-  restoreVec(r, B.force, nb, "body forces");
-  restoreVec(r, B.torque, nb, "body torques");
-  restoreVec(r, B.touched, nb, "body wall marks");
+  const std::size_t nb = restoreStore<BodyStore>(r, B, [](bool, std::size_t count) { return count; });
   for (std::uint32_t b : P.body)
     if (b >= nb) r.fail("a sphere whose body index is out of range");
   for (int t : P.templateId)
