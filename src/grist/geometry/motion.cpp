@@ -11,20 +11,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string show(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
 using Kind = WallMotion::Kind;
 using Component = WallMotion::Component;
 
 // ---------------------------------------------------------------- parsing
-
-Vec3 direction(const YamlReader& node, const std::string& key) {
-  const YamlReader c = node.child(key);
-  const Vec3 v = c.asVec3();
-  const Vec3 u = directionOf(v);
-  if (!(norm2(u) > 0)) c.fail("a non-zero direction vector", show(v));
-  return u;
-}
 
 void parseStartStop(const YamlReader& node, Component& c) {
   c.start = node.nonNegative("start", 0.0);
@@ -72,7 +63,7 @@ Component parseOne(const YamlReader& node) {
     c.vector = node.vec3("velocity");
   } else if (type == "rotate") {
     c.kind = Kind::Rotate;
-    c.vector = direction(node, "axis");
+    c.vector = node.direction("axis");
     c.point = node.vec3("point");
     const bool rpm = node.has("rpm"), rad = node.has("angular_velocity");
     if (rpm && rad) {
@@ -92,7 +83,7 @@ Component parseOne(const YamlReader& node) {
     c.kind = Kind::Oscillate;
     c.amplitude = node.positive("amplitude");
     c.omega = 2 * kPi * node.positive("frequency");
-    c.vector = direction(node, "direction");
+    c.vector = node.direction("direction");
     c.phase = node.number("phase", 0.0);
   } else if (type == "table") {
     parseTable(node, c);

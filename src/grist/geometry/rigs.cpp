@@ -17,7 +17,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string show(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
 // ------------------------------------------------------------------ motions
 
@@ -33,13 +32,13 @@ WallMotion motionFrom(const std::string& flow) {
 std::string stopKey(double stop) { return std::isfinite(stop) ? fmt::format(", stop: {}", stop) : std::string{}; }
 
 WallMotion translate(const Vec3& velocity, double stop) {
-  return motionFrom(fmt::format("{{type: translate, velocity: {}{}}}", show(velocity), stopKey(stop)));
+  return motionFrom(fmt::format("{{type: translate, velocity: {}{}}}", yamlList(velocity), stopKey(stop)));
 }
 
 /// `speedKey` is rpm or angular_velocity.
 WallMotion rotate(const Vec3& axis, const Vec3& point, const char* speedKey, double speed, double ramp,
                   double stop) {
-  return motionFrom(fmt::format("{{type: rotate, axis: {}, point: {}, {}: {}, ramp: {}{}}}", show(axis), show(point),
+  return motionFrom(fmt::format("{{type: rotate, axis: {}, point: {}, {}: {}, ramp: {}{}}}", yamlList(axis), yamlList(point),
                                 speedKey, speed, ramp, stopKey(stop)));
 }
 
@@ -138,12 +137,6 @@ void refuseWithout(const YamlReader& n, const std::string& key, const std::strin
   if (n.has(key)) n.failKey(key, fmt::format("no '{}' {}", key, why), fmt::format("'{}'", key));
 }
 
-Vec3 unitDirection(const YamlReader& n, const std::string& key, const Vec3& dflt) {
-  const Vec3 v = n.vec3(key, dflt);
-  const Vec3 u = directionOf(v);
-  if (!(norm2(u) > 0)) n.failKey(key, "a non-zero direction vector", show(v));
-  return u;
-}
 
 // A rig motion's duration, travel / speed, becomes the stop time of the motion
 // it writes: it must be a positive, finite number of seconds (1e-300 m at
@@ -329,7 +322,7 @@ void rotatingDrum(Rig& r) {
   const YamlReader& n = r.node;
   const double d = positive(n, "diameter"), len = positive(n, "length");
   const Vec3 centre = n.vec3("centre", {0, 0, 0});
-  const Vec3 axis = unitDirection(n, "axis", {0, 1, 0});
+  const Vec3 axis = n.direction("axis", {0, 1, 0});
   const YamlReader rpmNode = n.child("rpm");
   const double rpm = rpmNode.asNumber();
   if (!(rpm != 0) || !std::isfinite(rpm)) rpmNode.fail("a non-zero speed in rev/min (signed)", fmt::format("{}", rpm));
@@ -395,9 +388,9 @@ void tiltingPlate(Rig& r) {
   const YamlReader& n = r.node;
   const double len = positive(n, "length"), wid = positive(n, "width");
   const Vec3 centre = n.vec3("centre", {0, 0, 0});
-  const Vec3 a = unitDirection(n, "tilt_axis", {0, 1, 0});
+  const Vec3 a = n.direction("tilt_axis", {0, 1, 0});
   if (std::abs(a.z) > 1e-12)
-    n.failKey("tilt_axis", "a horizontal axis (z component 0: the plate lies flat at rest)", show(a));
+    n.failKey("tilt_axis", "a horizontal axis (z component 0: the plate lies flat at rest)", yamlList(a));
   const double rate = positive(n, "tilt_rate");
   const double dfltMax = kPi / 3;
   const double maxAngle = angle(n, "max_angle", kPi / 2, false, "pi/2", &dfltMax);

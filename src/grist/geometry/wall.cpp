@@ -13,16 +13,7 @@ namespace grist {
 
 namespace {
 
-std::string show(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
 
-// A direction key (normal, axis): must be non-zero; returned normalised
-// because every surface query assumes unit vectors.
-Vec3 direction(const YamlReader& node, const std::string& key, const Vec3* dflt = nullptr) {
-  const Vec3 v = dflt ? node.vec3(key, *dflt) : node.vec3(key);
-  const Vec3 u = directionOf(v);
-  if (!(norm2(u) > 0)) node.failKey(key, "a non-zero direction vector", show(v));
-  return u;
-}
 
 // A required number >= 0 (positive() covers the strictly positive case).
 double nonNegativeRequired(const YamlReader& node, const std::string& key) {
@@ -45,7 +36,7 @@ void growByCircle(Wall& w, const Vec3& c, const Vec3& n, double r) {
 void parseAxisymmetric(const YamlReader& node, Wall& w, double rb, double rt, double length) {
   const Vec3 base = node.vec3("base", Vec3{0, 0, 0});
   const Vec3 zAxis{0, 0, 1};
-  const Vec3 axis = direction(node, "axis", &zAxis);
+  const Vec3 axis = node.direction("axis", zAxis);
   const bool inside = node.choice("side", {"inside", "outside"}, "inside") == "inside";
   const std::string caps = node.choice("caps", {"none", "bottom", "top", "both"}, "none");
   const int side = inside ? kSideInside : kSideOutside;
@@ -82,7 +73,7 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
     if (!w.motion.isStatic())
       d->fail("either a kinematic 'motion' or 'driven', not both", "both on this wall");
     Wall::Driven dr;
-    dr.axis = direction(*d, "axis");
+    dr.axis = d->direction("axis");
     dr.mass = d->positive("mass");
     dr.externalForce = d->number("force", 0.0);
     dr.gravity = d->boolean("gravity", true);
@@ -100,14 +91,14 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
 
   if (w.type == "plane") {
     const Vec3 p = node.vec3("point");
-    w.surfaces.push_back(PlaneSurface{p, direction(node, "normal")});
+    w.surfaces.push_back(PlaneSurface{p, node.direction("normal")});
     w.boundsMin = w.boundsMax = p;
   } else if (w.type == "box") {
     const Vec3 lo = node.vec3("min"), hi = node.vec3("max");
     for (int i = 0; i < 3; ++i)
       if (!(lo[i] < hi[i]))
         node.failKey("max", "max greater than min in every component",
-                     fmt::format("min {} and max {} (component {} not increasing)", show(lo), show(hi), "xyz"[i]));
+                     fmt::format("min {} and max {} (component {} not increasing)", yamlList(lo), yamlList(hi), "xyz"[i]));
     // Particles live inside: each face's normal points into the box.
     for (int i = 0; i < 3; ++i) {
       Vec3 n;
@@ -145,7 +136,7 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
       throw Error(node.locationOf("file"), "a readable, valid STL file", e.what());
     }
     if (auto r = node.optionalChild("rotate")) {
-      const Quat q = Quat::fromAxisAngle(direction(*r, "axis"), r->number("angle"));
+      const Quat q = Quat::fromAxisAngle(r->direction("axis"), r->number("angle"));
       r->finish();
       for (auto& v : mesh.vertices) v = q.rotate(v);
     }
@@ -154,7 +145,7 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
       v += shift;
       if (!isFinite(v))
         node.failKey("translate", "finite vertex coordinates after scale, rotate and translate",
-                     fmt::format("a vertex at {}", show(v)));
+                     fmt::format("a vertex at {}", yamlList(v)));
     }
     w.boundsMin = w.boundsMax = mesh.vertices.front();
     for (const auto& v : mesh.vertices) {
@@ -164,7 +155,7 @@ Wall parseWall(const YamlReader& node, const std::string& name) {
     w.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
   } else {  // disc
     const Vec3 c = node.vec3("centre");
-    const Vec3 n = direction(node, "normal");
+    const Vec3 n = node.direction("normal");
     const double r = node.positive("radius");
     const double ri = node.nonNegative("inner_radius", 0.0);
     if (!(ri < r))

@@ -45,9 +45,7 @@ Region parseRegion(const YamlReader& r) {
     g.radius = r.positive("radius");
     g.length = r.positive("length");
     g.base = r.vec3("base", {0, 0, 0});
-    const Vec3 ax = r.vec3("axis", {0, 0, 1});
-    g.axis = directionOf(ax);
-    if (!(norm2(g.axis) > 0)) r.failKey("axis", "a non-zero axis vector", "[0, 0, 0]");
+    g.axis = r.direction("axis", {0, 0, 1});
     const Vec3 top = g.base + g.axis * g.length;
     Vec3 ext;
     for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));

@@ -241,6 +241,19 @@ Vec3 YamlReader::asVec3() const {
   return {item(0).asNumber(), item(1).asNumber(), item(2).asNumber()};
 }
 
+std::string yamlList(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+
+Vec3 YamlReader::asDirection() const {
+  const Vec3 v = asVec3();
+  const Vec3 u = directionOf(v);
+  if (!(norm2(u) > 0)) fail("a non-zero direction vector", yamlList(v));
+  return u;
+}
+
+Vec3 YamlReader::direction(const std::string& key, const Vec3& dflt) const {
+  return has(key) ? child(key).asDirection() : directionOf(dflt);
+}
+
 std::vector<double> YamlReader::asNumbers() const {
   if (!node_.IsSequence()) fail("a list of numbers", describe(node_));
   std::vector<double> out;

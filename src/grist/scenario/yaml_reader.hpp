@@ -17,6 +17,10 @@
 
 namespace grist {
 
+/// A vector in YAML flow form, "[x, y, z]", each number shortest round-trip:
+/// for error messages and for the YAML the rigs write.
+std::string yamlList(const Vec3& v);
+
 class YamlReader {
  public:
   /// Parse a whole file; a YAML syntax error becomes a grist::Error.
@@ -52,6 +56,7 @@ class YamlReader {
   bool asBool() const;
   std::string asString() const;
   Vec3 asVec3() const;
+  Vec3 asDirection() const;
   std::vector<double> asNumbers() const;
 
   // Keyed helpers (required unless a default is given).
@@ -67,6 +72,10 @@ class YamlReader {
   bool boolean(const std::string& key, bool dflt) const;
   Vec3 vec3(const std::string& key) const { return child(key).asVec3(); }
   Vec3 vec3(const std::string& key, const Vec3& dflt) const;
+  /// A user-given direction [x, y, z], normalised (directionOf: huge and tiny
+  /// components too); a zero vector is refused.
+  Vec3 direction(const std::string& key) const { return child(key).asDirection(); }
+  Vec3 direction(const std::string& key, const Vec3& dflt) const;
   /// A string that must be one of `choices`.
   std::string choice(const std::string& key, const std::vector<std::string>& choices) const;
   std::string choice(const std::string& key, const std::vector<std::string>& choices,
