@@ -274,3 +274,22 @@ TEST(ScenarioErrors, InsertionThatCannotFit) {
                                "count: 4000, region: {type: box, min: [0, 0, 0.0], max: [0.01, 0.01, 0.01]}");
   expectError(t, lineOf(t, "count: 4000"), "insert[0].count", {"solid fraction", "random placement"});
 }
+
+TEST(ScenarioErrors, CheckpointSettingsAreChecked) {
+  const std::string out = "output: {directory: out/settle-demo, interval: 0.02, vtk: true, series: [energy, contacts, walls]}";
+  const auto with = [&](const std::string& ck) {
+    return mutate(out, "output: {directory: out/settle-demo, interval: 0.02, checkpoint: " + ck + "}");
+  };
+  std::string t = with("{interval: 0, keep: 2}");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint.interval", {"found 0"});
+  t = with("{interval: 0.1, keep: 0}");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint.keep", {"a whole number from 1 to 1000", "found 0"});
+  t = with("{interval: 0.1, keep: 1001}");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint.keep", {"found 1001"});
+  t = with("{keep: 2}");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint.interval", {"the required key 'interval'"});
+  t = with("{interval: 0.1, kep: 2}");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint.kep", {"did you mean 'keep'?"});
+  t = with("0.1");
+  expectError(t, lineOf(t, "checkpoint:"), "output.checkpoint", {"checkpoint settings {interval, keep}"});
+}
