@@ -27,6 +27,7 @@ add_library(grist_lib STATIC
   io/yaml_reader.cpp
   scenario/scenario.cpp
   scenario/contact_model_spec.cpp
+  scenario/measure_spec.cpp
   scenario/plausibility.cpp
   shape/particle_template.cpp
   scenario/scenario_digest.cpp
@@ -56,6 +57,13 @@ add_library(grist_lib STATIC
   sim/output_scheduler.cpp
   sim/results_builder.cpp
   sim/run_record.cpp
+  measure/measurement_set.cpp
+  measure/measurement_factory.cpp
+  measure/bulk_measurements.cpp
+  measure/discharge.cpp
+  measure/restitution.cpp
+  measure/sliding_angle.cpp
+  measure/force_displacement.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -1,5 +1,6 @@
 #include "grist/scenario/scenario.hpp"
 #include "grist/scenario/contact_model_spec.hpp"
+#include "grist/scenario/measure_spec.hpp"
 
 #include <fmt/format.h>
 
@@ -30,34 +31,6 @@ double estimatedBodies(const InsertSpec& in, const Scenario& s) {
   return static_cast<double>(in.count) + static_cast<double>(in.positions.size());
 }
 
-Region parseRegion(const YamlReader& r) {
-  r.requireMap("a region");
-  Region g;
-  const std::string type = r.choice("type", {"box", "cylinder"});
-  if (type == "box") {
-    g.kind = Region::Kind::Box;
-    g.min = r.vec3("min");
-    g.max = r.vec3("max");
-    for (int a = 0; a < 3; ++a)
-      if (!(g.min[a] < g.max[a]))
-        r.failKey("max", "a box with min < max in every component",
-                  fmt::format("min [{}, {}, {}] and max [{}, {}, {}]", g.min.x, g.min.y, g.min.z, g.max.x,
-                              g.max.y, g.max.z));
-  } else {
-    g.kind = Region::Kind::Cylinder;
-    g.radius = r.positive("radius");
-    g.length = r.positive("length");
-    g.base = r.vec3("base", {0, 0, 0});
-    g.axis = r.direction("axis", {0, 0, 1});
-    const Vec3 top = g.base + g.axis * g.length;
-    Vec3 ext;
-    for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));
-    g.min = cwiseMin(g.base, top) - ext;
-    g.max = cwiseMax(g.base, top) + ext;
-  }
-  r.finish();
-  return g;
-}
 
 Material parseMaterial(const YamlReader& r, const std::string& name) {
   r.requireMap("a material");
@@ -296,18 +269,37 @@ OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
   return o;
 }
 
-MeasureSpec parseMeasure(const YamlReader& r) {
-  r.requireMap("a measurement");
-  MeasureSpec m;
-  m.type = r.choice("type", {"packing_fraction", "bulk_density", "bed_height"});
-  m.name = r.string("name", m.type);
-  if (m.type == "packing_fraction" || m.type == "bulk_density") m.region = parseRegion(r.child("region"));
-  if (m.type == "bed_height") m.slice = r.positive("slice", 0.0);
-  r.finish();
-  return m;
-}
 
 }  // namespace
+
+Region parseRegion(const YamlReader& r) {
+  r.requireMap("a region");
+  Region g;
+  const std::string type = r.choice("type", {"box", "cylinder"});
+  if (type == "box") {
+    g.kind = Region::Kind::Box;
+    g.min = r.vec3("min");
+    g.max = r.vec3("max");
+    for (int a = 0; a < 3; ++a)
+      if (!(g.min[a] < g.max[a]))
+        r.failKey("max", "a box with min < max in every component",
+                  fmt::format("min [{}, {}, {}] and max [{}, {}, {}]", g.min.x, g.min.y, g.min.z, g.max.x,
+                              g.max.y, g.max.z));
+  } else {
+    g.kind = Region::Kind::Cylinder;
+    g.radius = r.positive("radius");
+    g.length = r.positive("length");
+    g.base = r.vec3("base", {0, 0, 0});
+    g.axis = r.direction("axis", {0, 0, 1});
+    const Vec3 top = g.base + g.axis * g.length;
+    Vec3 ext;
+    for (int a = 0; a < 3; ++a) ext[a] = g.radius * std::sqrt(std::max(0.0, 1 - g.axis[a] * g.axis[a]));
+    g.min = cwiseMin(g.base, top) - ext;
+    g.max = cwiseMax(g.base, top) + ext;
+  }
+  r.finish();
+  return g;
+}
 
 int Scenario::materialIndex(const std::string& n) const {
   for (std::size_t k = 0; k < materials.size(); ++k)
@@ -558,6 +550,7 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
                       fmt::format("an interaction between particle material '{}' and wall material '{}'",
                                   s.materials[pm].name, s.materials[wall.material].name),
                       "none in 'interactions'");
+  for (const auto& m : s.measures) checkMeasureReferences(m, s);
   root.finish();
   checkPlausibility(s, root);  // after finish(): an unknown key is the likelier mistake
   return s;

@@ -12,6 +12,7 @@
 #include "grist/geometry/wall.hpp"
 #include "grist/material/material.hpp"
 #include "grist/particles/size_distribution.hpp"
+#include "grist/scenario/measure_spec.hpp"
 #include "grist/shape/particle_template.hpp"
 #include "grist/shape/shape_spec.hpp"
 
@@ -67,12 +68,6 @@ struct OutputSpec {
   } checkpoint;
 };
 
-struct MeasureSpec {
-  std::string type;  ///< packing_fraction, bulk_density, bed_height
-  std::string name;
-  std::optional<Region> region;
-  double slice = 0;  ///< bed_height: slice thickness, m (0 = a quarter of the largest diameter)
-};
 
 struct TimestepSpec {
   bool automatic = true;

@@ -29,6 +29,7 @@
 #include "grist/io/binary_stream.hpp"
 #include "grist/scenario/scenario_digest.hpp"
 #include "grist/io/yaml_reader.hpp"
+#include "grist/measure/measurement_set.hpp"
 #include "grist/sim/checkpoint_fields.hpp"
 #include "grist/sim/inserter.hpp"
 #include "grist/sim/output_writer.hpp"
@@ -135,6 +136,7 @@ std::string Simulation::checkpointBytes() const {
   } else {
     w.pod<std::uint8_t>(0);
   }
+  measurements_->save(w);  // what each measurement has taken and recorded
 
   const std::string& payload = w.bytes();
   BinaryWriter h;
@@ -367,6 +369,7 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   needRebuild_ = false;
   resumeOutput_.reset();
   if (r.pod<std::uint8_t>()) resumeOutput_ = std::make_unique<OutputProgress>(OutputProgress::load(r));
+  measurements_->load(r);
   if (!r.atEnd()) r.fail("bytes after the end of the state");
   resumedFrom_ = what;
   setupDone_ = true;

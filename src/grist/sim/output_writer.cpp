@@ -31,6 +31,7 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   ensureDirectory(dir_);
   lock_ = std::make_unique<FolderLock>(dir_);  // before anything in the folder is touched
   if (!resumeFrom) removeStaleOutput();
+  else resumeSeries_ = resumeFrom->seriesBytes;
   const Scenario& s = sim.scenario();
   std::map<std::string, CsvTable> tables;
   if (wants("energy")) {
@@ -47,9 +48,11 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
                                          "contacts_per_particle", "neighbor_pairs"}));
   if (wants("walls")) {
     std::vector<std::string> cols = {"time"};
-    for (const auto& w : s.walls)
+    for (const auto& w : s.walls) {
       for (const char* c : {"fx", "fy", "fz", "torque_axis", "power", "work", "mass_processed"})
         cols.push_back(w.name + "_" + c);
+      if (w.isMoving()) cols.push_back(w.name + "_travel");  // Simulation::wallTravel
+    }
     tables.emplace("walls", CsvTable(cols));
   }
   for (auto& [name, table] : tables) {
@@ -99,6 +102,26 @@ void OutputWriter::writeWalls(const std::string& name) {
   writeFileAtomic(dir_ / "vtk" / name, vtkTriangles(verts, tris, {VtkArray{"wall", 1, {}, wallOf_}}));
 }
 
+void OutputWriter::appendMeasurementRow(const std::string& name, const std::vector<std::string>& columns,
+                                        const std::vector<double>& row) {
+  const std::string key = "measurements/" + name;
+  auto it = series_.find(key);
+  if (it == series_.end()) {
+    ensureDirectory(dir_ / "measurements");
+    CsvTable table(columns);
+    OutputProgress resume;
+    resume.seriesBytes = resumeSeries_;
+    auto file = openSeries(key + ".csv", table.header(), resumeSeries_.empty() ? nullptr : &resume);
+    it = series_.emplace(key, Series{std::move(table), std::move(file)}).first;
+  }
+  it->second.file->append(it->second.table.formatRow(row));
+}
+
+void OutputWriter::writeMeasurementFile(const std::string& name, const std::string& content) {
+  ensureDirectory(dir_ / "measurements");
+  writeFileAtomic(dir_ / "measurements" / name, content);
+}
+
 std::unique_ptr<AppendFile> OutputWriter::openSeries(const std::string& name, const std::string& header,
                                                      const OutputProgress* resumeFrom) {
   if (resumeFrom)
@@ -124,6 +147,10 @@ bool OutputWriter::isGristOutput(const std::string& folder, const std::string& n
            startsEnds("walls_", ".vtp");
   if (folder == "particles") return startsEnds("particles_", ".csv");
   if (folder == "checkpoints") return startsEnds("checkpoint_", ".grist");
+  // A measurement's files are named after it (docs/measurements.md).
+  if (folder == "measurements")
+    return name.find('/') == std::string::npos && name.rfind(".", 0) != 0 &&
+           (startsEnds("", ".csv") || startsEnds("", ".vtp") || startsEnds("", ".vtk"));
   return false;
 }
 
@@ -134,7 +161,7 @@ void OutputWriter::removeStaleOutput() {
   // user put there stays.
   namespace fs = std::filesystem;
   std::error_code ec;
-  for (const char* sub : {"", "vtk", "particles", "checkpoints"}) {
+  for (const char* sub : {"", "vtk", "particles", "checkpoints", "measurements"}) {
     const fs::path d = dir_ / sub;
     if (!fs::is_directory(d, ec)) continue;
     std::vector<fs::path> doomed;
@@ -175,6 +202,7 @@ void OutputWriter::frame() {
       const Vec3& f = ws.force;
       const double tAxis = dot(ws.torque, sim_.wallAxis(static_cast<int>(w)));
       row.insert(row.end(), {f.x, f.y, f.z, tAxis, ws.power, ws.work, ws.massProcessed});
+      if (s.walls[w].isMoving()) row.push_back(sim_.wallTravel(static_cast<int>(w)));
     }
     add(it, row);
   }
@@ -338,7 +366,10 @@ OutputProgress OutputProgress::load(BinaryReader& r) {
   for (std::uint64_t k = 0; k < ns; ++k) {
     std::string name = r.str();
     // Only grist's own series names: the name becomes a path.
-    if (!OutputWriter::isGristOutput("", name) || name.size() < 4 || name.substr(name.size() - 4) != ".csv")
+    const bool measurement = name.rfind("measurements/", 0) == 0;
+    const std::string folder = measurement ? "measurements" : "";
+    const std::string file = measurement ? name.substr(13) : name;
+    if (!OutputWriter::isGristOutput(folder, file) || name.size() < 4 || name.substr(name.size() - 4) != ".csv")
       r.fail(fmt::format("a series file '{}' grist does not write", name));
     p.seriesBytes.emplace_back(std::move(name), r.pod<std::uint64_t>());
   }

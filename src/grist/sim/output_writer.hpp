@@ -51,6 +51,12 @@ class OutputWriter {
   void releaseLock() { lock_.reset(); }
   const std::filesystem::path& directory() const { return dir_; }
   int frames() const { return frames_; }
+  /// A measurement's series measurements/<name>.csv: opened with its header
+  /// on first use (or cut back to the checkpoint's length), then appended to.
+  void appendMeasurementRow(const std::string& name, const std::vector<std::string>& columns,
+                            const std::vector<double>& row);
+  /// A measurement's whole file measurements/<name>, written atomically.
+  void writeMeasurementFile(const std::string& name, const std::string& content);
 
   /// Names a fresh run removes from its folder: grist's own, nothing else (docs/output.md).
   static bool isGristOutput(const std::string& folder, const std::string& name);
@@ -78,6 +84,7 @@ class OutputWriter {
   };
   std::map<std::string, Series> series_;
   std::unique_ptr<AppendFile> particlesLong_;  ///< the single particles.csv, when that layout is chosen
+  std::vector<std::pair<std::string, std::uint64_t>> resumeSeries_;  ///< for series opened after the start
   int frames_ = 0;
   std::chrono::steady_clock::time_point lastFlush_;
 };

@@ -15,6 +15,6 @@ struct RunSegment {
   double wallSeconds = 0;
 };
 
-nlohmann::json buildResults(const Simulation& sim, const RunSegment& segment);
+nlohmann::json buildResults(Simulation& sim, const RunSegment& segment);
 
 }  // namespace grist

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "grist/io/atomic_file.hpp"
+#include "grist/measure/measurement_set.hpp"
 #include "grist/sim/output_scheduler.hpp"
 #include "grist/sim/output_writer.hpp"
 #include "grist/sim/results_builder.hpp"
@@ -25,6 +26,8 @@ std::string Simulation::run() {
     resumeOutput_.reset();
     writeRunRecord(dir, *this, options_);
   }
+  measurements_->attach(output_.get());
+  if (steps_ == 0) measurements_->begin();  // a resume restored their record instead
   OutputScheduler output(*this, output_.get());
   output.start();
   StageRunner(*this, output, options_.progress).runAll();
@@ -34,6 +37,7 @@ std::string Simulation::run() {
   segment.firstStep = firstStep;
   segment.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const nlohmann::json results = buildResults(*this, segment);
+  measurements_->attach(nullptr);
   if (output_) {
     output_->flush(true);
     writeFileAtomic(std::filesystem::path(dir) / "results.json", results.dump(2) + "\n");

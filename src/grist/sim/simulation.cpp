@@ -12,6 +12,7 @@
 #include "grist/core/constants.hpp"
 #include "grist/integrate/timestep.hpp"
 #include "grist/integrate/velocity_verlet.hpp"
+#include "grist/measure/measurement_set.hpp"
 #include "grist/sim/inserter.hpp"
 #include "grist/sim/output_writer.hpp"
 
@@ -237,6 +238,7 @@ void Simulation::prepare() {
   forceKernel_ = selectForceKernel(pairs_);
 
   inserter_ = std::make_unique<Inserter>(*this);
+  measurements_ = std::make_unique<MeasurementSet>(*this);
 }
 
 void Simulation::rebuild() {

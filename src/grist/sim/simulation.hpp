@@ -28,10 +28,11 @@ struct ScenarioDigest;
 /// scenario hash 8, payload length 8, payload checksum 8 bytes.
 inline constexpr std::size_t kCheckpointHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
 /// The checkpoint format this grist writes and reads (docs/checkpoint.md).
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 
 class Inserter;
+class MeasurementSet;
 class OutputWriter;
 struct OutputProgress;
 class StageRunner;
@@ -158,6 +159,10 @@ class Simulation {
   const WallState& wallState(int w) const { return walls_[w]; }
   /// Unit axis of the wall's motion (rotation axis, or the driven axis); zero for a static wall.
   Vec3 wallAxis(int w) const;
+  /// Travel of wall w from its reference pose (walls.csv): a driven wall's
+  /// signed travel along its axis (m), a rotated wall's angle (rad), else
+  /// the distance its reference origin has moved (m).
+  double wallTravel(int w) const;
   /// Whether a sphere (c, r) overlaps any wall in its current pose.
   bool touchesWall(const Vec3& c, double r) const;
   /// Start of stage k (called by the stage runner): motions tied to it begin.
@@ -209,6 +214,8 @@ class Simulation {
 
  public:
 
+  /// The scenario's measurements (after setup() or a restore).
+  MeasurementSet* measurements() { return measurements_.get(); }
   /// results.json of the last run(), as text.
   const std::string& lastResults() const { return lastResults_; }
 
@@ -275,6 +282,7 @@ class Simulation {
     std::vector<HistoryRecord> saved;
   } rebuildScratch_;
   std::unique_ptr<Inserter> inserter_;
+  std::unique_ptr<MeasurementSet> measurements_;  ///< the scenario's `measure:` entries (measure/)
   ForceKernel forceKernel_ = nullptr;
 
   Vec3 domainLo_, domainHi_;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "grist/measure/measurement_set.hpp"
 #include "grist/sim/output_scheduler.hpp"
 #include "grist/sim/output_writer.hpp"
 #include "grist/sim/simulation.hpp"
@@ -51,6 +52,7 @@ void StageRunner::runAll() {
     std::string reason;
     for (;;) {
       s.step();
+      s.measurements_->afterStep();
       output_.afterStep();
       const double elapsed = s.time_ - rs.stageStart;
       if (st.kineticEnergyBelow > 0) {
@@ -81,6 +83,7 @@ void StageRunner::runAll() {
         }
       }
     }
+    s.measurements_->stageEnded(st.name);
     stagesJson.push_back({{"name", st.name}, {"end_time", s.time_}, {"ended_by", reason}, {"steps", s.steps_}});
     rs.stagesDone = stagesJson.dump();
     rs.stageBegun = false;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "grist/core/parallel.hpp"
+#include "grist/measure/measurement_set.hpp"
 #include "grist/sim/simulation.hpp"
 
 namespace grist {
@@ -110,7 +111,16 @@ Vec3 Simulation::wallAxis(int w) const {
   return wall.motion.axis(time_ - walls_[w].stageStart);
 }
 
+double Simulation::wallTravel(int w) const {
+  const WallState& s = walls_[w];
+  if (scenario_.walls[w].driven) return s.travel;
+  // A rotation's angle, else how far the reference origin has moved.
+  const double angle = 2 * std::acos(std::min(1.0, std::abs(s.pose.rotation.w)));
+  return angle > 0 ? angle : norm(s.pose.translation);
+}
+
 void Simulation::beginStage(const std::string& name) {
+  if (measurements_) measurements_->stageBegun(name);
   for (std::size_t w = 0; w < walls_.size(); ++w)
     if (scenario_.walls[w].motionStage == name && walls_[w].stageStart < 0) walls_[w].stageStart = time_;
 }

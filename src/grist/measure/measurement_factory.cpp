@@ -1,0 +1,28 @@
+#include <map>
+
+#include "grist/core/error.hpp"
+#include "grist/measure/measurement_types.hpp"
+
+namespace grist {
+
+std::unique_ptr<Measurement> makeMeasurement(const MeasureSpec& spec, const Simulation& sim) {
+  using Factory = std::unique_ptr<Measurement> (*)(const MeasureSpec&, const Simulation&);
+  static const std::map<std::string, Factory> factories = {
+      {"packing_fraction", makePackingFraction},
+      {"bulk_density", makeBulkDensity},
+      {"bed_height", makeBedHeight},
+      // TEMP {"repose_angle", makeReposeAngle},
+      // TEMP {"dynamic_repose_angle", makeDynamicReposeAngle},
+      {"discharge", makeDischarge},
+      {"restitution", makeRestitution},
+      {"sliding_angle", makeSlidingAngle},
+      {"force_displacement", makeForceDisplacement},
+      // TEMP {"contact_forces", makeContactForces},
+  };
+  const auto it = factories.find(spec.type);
+  // parseMeasure accepts only measurementTypes(); each has a factory.
+  if (it == factories.end()) throw Error(spec.where, "a measurement type grist knows", spec.type);
+  return it->second(spec, sim);
+}
+
+}  // namespace grist
