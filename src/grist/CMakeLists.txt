@@ -19,6 +19,10 @@ add_library(grist_lib STATIC
   contact/restitution_map.cpp
   integrate/timestep.cpp
   analysis/bulk_measures.cpp
+  analysis/surface_profile.cpp
+  analysis/repose_angle.cpp
+  analysis/drum_surface.cpp
+  analysis/contact_force_stats.cpp
   shape/mass_properties.cpp
   shape/union_octree.cpp
   shape/clump_shape.cpp
