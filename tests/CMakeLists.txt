@@ -103,3 +103,5 @@ add_test(NAME cli_output_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out
 set_tests_properties(cli_output_folder PROPERTIES LABELS verification)
 grist_test(test_scenario_digest unit unit/test_scenario_digest.cpp)
 grist_test(test_repose_angle verification verification/test_repose_angle.cpp)
+grist_test(test_drum_surface verification verification/test_drum_surface.cpp)
+grist_test(test_contact_force_stats unit unit/test_contact_force_stats.cpp)
