@@ -96,6 +96,7 @@ TEST(DrumSurface, ProfileIsTheSphereTopsInTheSlab) {
   EXPECT_NEAR(norm(a.xDirection - Vec3{-1, 0, 0}), 0, 1e-15);
   // Along the axis the five lie at 0, -1, 1, 0 and -40 mm: all 7 mm or more
   // from the slab centre, outside a slab of 6 mm.
+  EXPECT_TRUE(a.profile.empty());
   EXPECT_FALSE(a.found);
   EXPECT_FALSE(a.reason.empty());
   o.slab = 0.1;  // now all five

@@ -35,7 +35,8 @@ void validate(const ParticleStore& p, const ReposeAngleOptions& o, const std::ve
 // of bins repeats (or would hold fewer than kMinFitPoints). Choosing points by their own heights instead keeps those
 // that the roughness lifts near the lower level and drops those it lowers
 // near the upper one, a selection that flattens the slope (by 1-1.5 deg on
-// the synthetic cones of the verification test).
+// close-packed cones 40 diameters across; on the 60-diameter cones of the
+// verification test the bias stays under its 0.5 deg tolerance).
 void fitBand(HalfPlaneProfile& hp, double lo, double hi) {
   std::vector<ProfilePoint>& pr = hp.profile;
   std::size_t first = pr.size(), end = 0;
