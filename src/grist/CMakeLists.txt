@@ -68,6 +68,10 @@ add_library(grist_lib STATIC
   measure/restitution.cpp
   measure/sliding_angle.cpp
   measure/force_displacement.cpp
+  measure/repose_angle.cpp
+  measure/dynamic_repose_angle.cpp
+  measure/contact_forces.cpp
+  sim/contact_records.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -133,14 +133,14 @@ void cellBlock(std::string& out, const char* tag, const std::vector<std::int64_t
   out += fmt::format("      </{}>\n", tag);
 }
 
-std::string header(std::size_t points, std::size_t verts, std::size_t polys) {
+std::string header(std::size_t points, std::size_t verts, std::size_t polys, std::size_t lines = 0) {
   return fmt::format(
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       "  <PolyData>\n"
-      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" "
       "NumberOfPolys=\"{}\">\n",
-      points, verts, polys);
+      points, verts, lines, polys);
 }
 
 constexpr const char* kFooter = "    </Piece>\n  </PolyData>\n</VTKFile>\n";
@@ -192,6 +192,28 @@ std::string vtkTriangles(const std::vector<Vec3>& vertices,
   attributeBlock(out, "CellData", cellData);
   pointsBlock(out, vertices);
   cellBlock(out, "Polys", conn, offsets);
+  out += kFooter;
+  return out;
+}
+
+std::string vtkLines(const std::vector<std::array<Vec3, 2>>& segments, const std::vector<VtkArray>& cellData) {
+  const std::size_t n = segments.size();
+  checkArrays(cellData, n, "cell");
+  std::vector<Vec3> points;
+  points.reserve(2 * n);
+  std::vector<std::int64_t> conn(2 * n), offsets(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    points.push_back(segments[k][0]);
+    points.push_back(segments[k][1]);
+    conn[2 * k] = static_cast<std::int64_t>(2 * k);
+    conn[2 * k + 1] = static_cast<std::int64_t>(2 * k + 1);
+    offsets[k] = static_cast<std::int64_t>(2 * (k + 1));
+  }
+  std::string out = header(points.size(), 0, 0, n);
+  out += "      <PointData/>\n";
+  attributeBlock(out, "CellData", cellData);
+  pointsBlock(out, points);
+  cellBlock(out, "Lines", conn, offsets);
   out += kFooter;
   return out;
 }

@@ -34,6 +34,9 @@ std::string vtkTriangles(const std::vector<Vec3>& vertices,
                          const std::vector<std::array<std::int64_t, 3>>& triangles,
                          const std::vector<VtkArray>& cellData);
 
+/// Line segments (contact force chains) as Lines with per-segment arrays.
+std::string vtkLines(const std::vector<std::array<Vec3, 2>>& segments, const std::vector<VtkArray>& cellData);
+
 /// Standard base64 (RFC 4648 section 4) with '=' padding, no line breaks.
 std::string base64Encode(std::string_view bytes);
 

@@ -11,13 +11,13 @@ std::unique_ptr<Measurement> makeMeasurement(const MeasureSpec& spec, const Simu
       {"packing_fraction", makePackingFraction},
       {"bulk_density", makeBulkDensity},
       {"bed_height", makeBedHeight},
-      // TEMP {"repose_angle", makeReposeAngle},
-      // TEMP {"dynamic_repose_angle", makeDynamicReposeAngle},
+      {"repose_angle", makeReposeAngle},
+      {"dynamic_repose_angle", makeDynamicReposeAngle},
       {"discharge", makeDischarge},
       {"restitution", makeRestitution},
       {"sliding_angle", makeSlidingAngle},
       {"force_displacement", makeForceDisplacement},
-      // TEMP {"contact_forces", makeContactForces},
+      {"contact_forces", makeContactForces},
   };
   const auto it = factories.find(spec.type);
   // parseMeasure accepts only measurementTypes(); each has a factory.

@@ -63,6 +63,16 @@ struct WallContactList {
   }
 };
 
+/// One contact of this step, for contact-force statistics and force-chain
+/// pictures: the force on the first member (a sphere), the normal pointing
+/// at it, and the two ends of its force line (sphere centres, or centre and
+/// wall contact point).
+struct ContactRecord {
+  Vec3 point, normal, force;
+  Vec3 from, to;
+  bool wall = false;
+};
+
 struct RunOptions {
   std::string outputDirectory;  ///< overrides output.directory when not empty
   int threads = 0;              ///< 0 = OpenMP default
@@ -153,6 +163,8 @@ class Simulation {
   std::size_t particleContacts() const;
   std::size_t wallContacts() const;
   Energies energies() const;
+  /// The contacts with a force this step (sim/contact_records.cpp).
+  std::vector<ContactRecord> contactRecords() const;
   double kineticEnergy() const { return kinetic_; }
   /// Total force the particles exert on wall w (N).
   Vec3 wallForce(int w) const { return walls_[w].force; }
