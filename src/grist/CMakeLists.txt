@@ -56,6 +56,7 @@ add_library(grist_lib STATIC
   sim/output_scheduler.cpp
   sim/results_builder.cpp
   sim/run_record.cpp
+  sim/repeat_summary.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -51,4 +51,29 @@ inline std::uint64_t streamSeed(std::uint64_t master, std::uint64_t index) {
   return z ^ (z >> 31);
 }
 
+/// SplitMix64 (Steele, Lea and Flood 2014; Vigna's reference splitmix64.c):
+/// a Weyl sequence state += 0x9E3779B97F4A7C15, each output the state passed
+/// through the variant-13 finaliser. Used to derive seeds, not for sampling.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t state) : state_(state) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// Seed of run k (from 0) of `grist run --repeat`: output k+1 of SplitMix64
+/// started from the scenario's seed, i.e. the finaliser of
+/// seed + (k+1) * 0x9E3779B97F4A7C15 (mod 2^64). Documented in docs/output.md.
+inline std::uint64_t repeatSeed(std::uint64_t scenarioSeed, std::uint64_t k) {
+  SplitMix64 g(scenarioSeed + 0x9E3779B97F4A7C15ull * k);
+  return g.next();
+}
+
 }  // namespace grist
