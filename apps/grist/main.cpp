@@ -10,7 +10,9 @@
 #include "grist/core/error.hpp"
 #include "grist/core/thread_policy.hpp"
 #include "grist/scenario/scenario.hpp"
+#include "grist/sim/run_record.hpp"
 #include "grist/sim/simulation.hpp"
+#include "repeat_command.hpp"
 
 namespace {
 
@@ -70,9 +72,12 @@ int check(const std::string& file) {
 }
 
 int run(const std::string& file, const std::string& out, const std::optional<std::string>& threadsText, bool quiet,
-        const std::string& restart, bool resume, const std::string& command) {
+        const std::string& restart, bool resume, const std::string& command,
+        const std::optional<std::string>& seedText) {
   const grist::ThreadChoice tc = grist::chooseThreads(threadsText ? grist::parseThreadCount(*threadsText) : 0);
+  const std::optional<std::uint64_t> seed = seedText ? std::optional(grist::parseSeed(*seedText)) : std::nullopt;
   grist::Scenario s = grist::loadScenario(file);
+  if (seed) s.seed = *seed;
   if (!tc.warning.empty()) std::fprintf(stderr, "warning: %s\n", tc.warning.c_str());
   if (!quiet && !tc.note.empty()) std::fprintf(stderr, "threads: %s\n", tc.note.c_str());
   grist::RunOptions o;
@@ -89,6 +94,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
                          "a checkpoint in " + sim.outputDirectory() + "/checkpoints", "none");
   }
   if (!from.empty()) {
+    grist::checkResumedSeed(sim.outputDirectory(), sim.scenario().seed, seed.has_value());
     sim.restoreCheckpoint(from);
     const auto results = std::filesystem::path(sim.outputDirectory()) / "results.json";
     if (sim.finished() && std::filesystem::exists(results)) {
@@ -126,7 +132,13 @@ int main(int argc, char** argv) {
   std::string restart;
   bool resume = false;
   auto* restartOpt = runCmd->add_option("--restart", restart, "continue from this checkpoint file");
-  runCmd->add_flag("--resume", resume, "continue from the newest checkpoint in the output folder")->excludes(restartOpt);
+  auto* resumeOpt =
+      runCmd->add_flag("--resume", resume, "continue from the newest checkpoint in the output folder")->excludes(restartOpt);
+  // Checked by runRepeats/parseSeed (plain messages, exit 2), not by CLI11.
+  std::string seedText, repeatText, jobsText;
+  runCmd->add_option("--seed", seedText, "random seed (overrides simulation.seed; with --repeat, the seeds derive from it)");
+  auto* repeatOpt = runCmd->add_option("--repeat", repeatText, "run K times with derived seeds into DIR/repeat_kk");
+  runCmd->add_option("--jobs", jobsText, "with --repeat: runs at a time, as processes (default 1)")->needs(repeatOpt);
   CLI::App* checkCmd = app.add_subcommand("check", "validate a scenario and print derived numbers");
   CLI::App* modelsCmd = app.add_subcommand("models", "list the contact models and their parameters");
   bool markdown = false;
@@ -148,9 +160,15 @@ int main(int argc, char** argv) {
       throw grist::Error(grist::SourceLocation{"command line", 0, "--out"}, "a folder name", "an empty string");
     const std::optional<std::string> threadsText =
         runCmd->count("--threads") > 0 ? std::optional<std::string>(threads) : std::nullopt;
+    const auto given = [&](const char* name, const std::string& v) {
+      return runCmd->count(name) > 0 ? std::optional<std::string>(v) : std::nullopt;
+    };
+    if (*repeatOpt)
+      return grist::runRepeats({file, out, repeatText, given("--jobs", jobsText), given("--seed", seedText), threadsText,
+                                quiet, *restartOpt || *resumeOpt, argv[0]});
     std::string command;
     for (int k = 0; k < argc; ++k) command += (k ? " " : "") + std::string(argv[k]);
-    return run(file, out, threadsText, quiet, restart, resume, command);
+    return run(file, out, threadsText, quiet, restart, resume, command, given("--seed", seedText));
   } catch (const grist::Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;

@@ -68,12 +68,14 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
-/// Seed of run k (from 0) of `grist run --repeat`: output k+1 of SplitMix64
-/// started from the scenario's seed, i.e. the finaliser of
-/// seed + (k+1) * 0x9E3779B97F4A7C15 (mod 2^64). Documented in docs/output.md.
+/// Seed of run k (from 0) of `grist run --repeat`: the top 53 bits of output
+/// k+1 of SplitMix64 started from the scenario's seed (the finaliser of
+/// seed + (k+1) * 0x9E3779B97F4A7C15 mod 2^64, shifted right by 11). 53 bits
+/// so that every JSON reader (JavaScript, jq: doubles) reads the seed back
+/// exactly and it fits simulation.seed. Documented in docs/output.md.
 inline std::uint64_t repeatSeed(std::uint64_t scenarioSeed, std::uint64_t k) {
   SplitMix64 g(scenarioSeed + 0x9E3779B97F4A7C15ull * k);
-  return g.next();
+  return g.next() >> 11;
 }
 
 }  // namespace grist

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "grist/core/error.hpp"
 #include "grist/io/atomic_file.hpp"
 #include "grist/io/binary_stream.hpp"
 #include "grist/sim/simulation.hpp"
@@ -61,6 +62,21 @@ void writeRunRecord(const std::filesystem::path& folder, const Simulation& sim, 
     record["seed"] = s.seed;
   }
   writeFileAtomic(file, record.dump(2) + "\n");
+}
+
+void checkResumedSeed(const std::filesystem::path& folder, std::uint64_t seed, bool fromCommandLine) {
+  std::ifstream in(folder / "run.json");
+  if (!in) return;
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json record = nlohmann::json::parse(text.str(), nullptr, false);
+  if (!record.is_object() || !record.contains("seed") || !record["seed"].is_number_unsigned()) return;
+  const auto started = record["seed"].get<std::uint64_t>();
+  if (started == seed) return;
+  throw Error(SourceLocation{"command line", 0, "--seed"},
+              fmt::format("the seed the run in {} started with, {} (its run.json){}", folder.string(), started,
+                          fromCommandLine ? "" : fmt::format("; add --seed {}", started)),
+              fromCommandLine ? fmt::format("--seed {}", seed) : fmt::format("{} (simulation.seed)", seed));
 }
 
 }  // namespace grist
