@@ -126,4 +126,11 @@ for k in 00 01; do
   grep -q "interrupted at t" stop/repeat_$k/console.log || fail "repeat_$k was not interrupted: $(cat stop/repeat_$k/console.log)"
 done
 [[ ! -e stop/repeat_02 && ! -e stop/summary.json ]] || fail "a third run started or a summary was written"
+
+# Resuming one of them without its seed is refused (the checkpoint does not hold it; run.json does).
+seed0=$(python3 -c 'import json; print(json.load(open("stop/repeat_00/run.json"))["seed"])')
+timeout 30 "$grist" run long.yaml --out stop/repeat_00 --resume --quiet > resume.log 2>&1
+rc=$?
+[[ $rc == 2 ]] || fail "a resume with the scenario's seed exited $rc, expected 2: $(cat resume.log)"
+grep -q "key '--seed'.*add --seed $seed0" resume.log || fail "the refusal does not give the seed: $(cat resume.log)"
 echo "ok"
