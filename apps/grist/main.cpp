@@ -132,11 +132,11 @@ int main(int argc, char** argv) {
   std::string restart;
   bool resume = false;
   auto* restartOpt = runCmd->add_option("--restart", restart, "continue from this checkpoint file");
-  auto* resumeOpt =
-      runCmd->add_flag("--resume", resume, "continue from the newest checkpoint in the output folder")->excludes(restartOpt);
+  auto* resumeOpt = runCmd->add_flag("--resume", resume, "continue from the newest checkpoint in the output folder");
+  resumeOpt->excludes(restartOpt);
   // Checked by runRepeats/parseSeed (plain messages, exit 2), not by CLI11.
   std::string seedText, repeatText, jobsText;
-  runCmd->add_option("--seed", seedText, "random seed (overrides simulation.seed; with --repeat, the seeds derive from it)");
+  runCmd->add_option("--seed", seedText, "random seed (overrides simulation.seed; --repeat derives the runs' from it)");
   auto* repeatOpt = runCmd->add_option("--repeat", repeatText, "run K times with derived seeds into DIR/repeat_kk");
   runCmd->add_option("--jobs", jobsText, "with --repeat: runs at a time, as processes (default 1)")->needs(repeatOpt);
   CLI::App* checkCmd = app.add_subcommand("check", "validate a scenario and print derived numbers");
@@ -164,8 +164,8 @@ int main(int argc, char** argv) {
       return runCmd->count(name) > 0 ? std::optional<std::string>(v) : std::nullopt;
     };
     if (*repeatOpt)
-      return grist::runRepeats({file, out, repeatText, given("--jobs", jobsText), given("--seed", seedText), threadsText,
-                                quiet, *restartOpt || *resumeOpt, argv[0]});
+      return grist::runRepeats({file, out, repeatText, given("--jobs", jobsText), given("--seed", seedText),
+                                threadsText, quiet, *restartOpt || *resumeOpt, argv[0]});
     std::string command;
     for (int k = 0; k < argc; ++k) command += (k ? " " : "") + std::string(argv[k]);
     return run(file, out, threadsText, quiet, restart, resume, command, given("--seed", seedText));

@@ -45,7 +45,8 @@ bool allDigits(const std::string& t) {
 }
 
 /// A whole number in [lo, hi] (digits only, so "2.5", "-1", " 2" are refused as typed).
-long long parseWhole(const std::string& text, const char* key, long long lo, long long hi, const std::string& expected) {
+long long parseWhole(const std::string& text, const char* key, long long lo, long long hi,
+                     const std::string& expected) {
   const SourceLocation where{"command line", 0, key};
   if (!allDigits(text)) throw Error(where, expected, fmt::format("'{}'", text));
   errno = 0;
@@ -143,8 +144,9 @@ std::uint64_t parseSeed(const std::string& text) {
 
 int runRepeats(const RepeatRequest& r) {
   const int runs = static_cast<int>(parseWhole(r.repeat, "--repeat", 1, 1000, "a whole number of runs from 1 to 1000"));
-  int jobs = r.jobs ? static_cast<int>(parseWhole(*r.jobs, "--jobs", 1, 1000000, "a whole number of processes, 1 or more"))
-                    : 1;
+  int jobs = 1;
+  if (r.jobs)
+    jobs = static_cast<int>(parseWhole(*r.jobs, "--jobs", 1, 1000000, "a whole number of processes, 1 or more"));
   if (r.continues)
     throw Error(SourceLocation{"command line", 0, "--repeat"},
                 "--repeat without --resume or --restart (continue one run of a repeat with `grist run FILE --out "
@@ -167,7 +169,10 @@ int runRepeats(const RepeatRequest& r) {
 
   std::vector<std::uint64_t> seeds;
   std::vector<std::string> names;
-  for (int k = 0; k < runs; ++k) seeds.push_back(repeatSeed(seed, static_cast<std::uint64_t>(k))), names.push_back(runName(k));
+  for (int k = 0; k < runs; ++k) {
+    seeds.push_back(repeatSeed(seed, static_cast<std::uint64_t>(k)));
+    names.push_back(runName(k));
+  }
 
   struct sigaction sa {};
   sa.sa_handler = onRepeatStop;
@@ -185,11 +190,13 @@ int runRepeats(const RepeatRequest& r) {
     forwarded = true;
   };
   for (;;) {
-    while (!stopping && failures.empty() && static_cast<int>(running.size()) < jobs && next < runs) {
+    // No new run once Ctrl-C came: it would get the forwarded signal before its handler is set.
+    while (!gRepeatStop && !stopping && failures.empty() && static_cast<int>(running.size()) < jobs && next < runs) {
       const std::size_t k = static_cast<std::size_t>(next);
       running.push_back({spawnRun(r, dir / names[k], seeds[k], threads), next, std::chrono::steady_clock::now()});
       ++next;
     }
+    if (gRepeatStop) stopping = true;
     if (running.empty()) break;
     if (gRepeatStop && !forwarded) {
       stopping = true;
@@ -228,12 +235,12 @@ int runRepeats(const RepeatRequest& r) {
     throw RunError(message + fmt::format("\nthe runs still going were stopped; no {} written",
                                          (dir / "summary.json").string()));
   }
-  if (stopping) {
+  if (stopping && finished < runs) {
     std::string left;
     for (std::size_t k = 0; k < done.size(); ++k)
       if (!done[k]) left += (left.empty() ? "" : ", ") + names[k];
     throw Interrupted(fmt::format("interrupted: {} of {} runs finished; not finished: {}; no {} written. A run "
-                                  "that had started wrote a checkpoint; continue it with: grist run {} --out {} "
+                                  "that was stepping wrote a checkpoint; continue it with: grist run {} --out {} "
                                   "--seed S_k --resume (S_k: the seed in its run.json), or repeat all",
                                   finished, runs, left, (dir / "summary.json").string(), r.file,
                                   (dir / "repeat_kk").string()));
