@@ -72,6 +72,7 @@ add_library(grist_lib STATIC
   measure/dynamic_repose_angle.cpp
   measure/contact_forces.cpp
   sim/contact_records.cpp
+  sim/repeat_summary.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
