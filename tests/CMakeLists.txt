@@ -102,3 +102,13 @@ grist_test(test_resume_extend verification verification/test_resume_extend.cpp)
 add_test(NAME cli_output_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/output_folder.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_output_folder PROPERTIES LABELS verification)
 grist_test(test_scenario_digest unit unit/test_scenario_digest.cpp)
+
+# grist plot: the Python package against synthetic folders (unit), the
+# subcommand and output.plots on a real short run. Both use the interpreter
+# grist plot uses (GRIST_PLOT_PYTHON, apps/grist/CMakeLists.txt).
+add_test(NAME python_grist_plot
+         COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_grist_plot.py)
+set_tests_properties(python_grist_plot PROPERTIES LABELS unit
+                     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:grist>)
+set_tests_properties(cli_plot PROPERTIES LABELS unit)

@@ -11,6 +11,7 @@
 #include "grist/core/thread_policy.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/simulation.hpp"
+#include "plot_command.hpp"
 
 namespace {
 
@@ -73,6 +74,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
         const std::string& restart, bool resume, const std::string& command) {
   const grist::ThreadChoice tc = grist::chooseThreads(threadsText ? grist::parseThreadCount(*threadsText) : 0);
   grist::Scenario s = grist::loadScenario(file);
+  const bool plots = s.output.plots;
   if (!tc.warning.empty()) std::fprintf(stderr, "warning: %s\n", tc.warning.c_str());
   if (!quiet && !tc.note.empty()) std::fprintf(stderr, "threads: %s\n", tc.note.c_str());
   grist::RunOptions o;
@@ -106,6 +108,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
   const std::string dir = sim.run();
   fmt::print("finished: t = {:.6g} s, {} steps, {} particles; results in {}\n", sim.time(), sim.steps(),
              sim.particles().size(), (std::filesystem::path(dir) / "results.json").string());
+  if (plots) grist::plotAfterRun(dir);  // a failure warns; the results stand, exit 0
   return 0;
 }
 
@@ -132,6 +135,8 @@ int main(int argc, char** argv) {
   bool markdown = false;
   modelsCmd->add_flag("--markdown", markdown, "as the Markdown table of docs/physics.md");
   checkCmd->add_option("file", file, "scenario YAML file")->required();
+  CLI::App* plotCmd = app.add_subcommand("plot", "draw PNG figures of an output folder into FOLDER/plots");
+  plotCmd->add_option("folder", file, "output folder of a run (results.json) or of repeats (summary.json)")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -140,6 +145,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*checkCmd) return check(file);
+    if (*plotCmd) return grist::runPlotCommand(file);
     if (*modelsCmd) {
       fmt::print("{}", markdown ? grist::modelTableMarkdown() : grist::modelListText());
       return 0;

@@ -2,7 +2,7 @@
 the formats of docs/output.md: every figure is a valid PNG, and the helpers
 that decide what is drawn give the values computed here by hand.
 
-Run: PYTHONPATH=python python3 -m unittest tests/python/test_grist_plot.py
+Run: PYTHONPATH=python /usr/bin/python3 tests/python/test_grist_plot.py
 (ctest: python_grist_plot)."""
 
 import contextlib

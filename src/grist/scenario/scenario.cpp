@@ -269,6 +269,7 @@ OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
   if (o.directory.empty()) r.failKey("directory", "a folder name", "an empty string");
   o.interval = r.positive("interval");
   o.vtk = r.boolean("vtk", false);
+  o.plots = r.boolean("plots", false);
   if (auto s = r.optionalChild("series")) {
     for (const auto& it : s->items()) {
       const std::string v = it.asString();

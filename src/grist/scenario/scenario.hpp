@@ -58,6 +58,7 @@ struct OutputSpec {
   std::string directory;
   double interval = 0;           ///< s
   bool vtk = false;
+  bool plots = false;            ///< draw PNG figures (grist plot) after a finished run
   std::vector<std::string> series;  ///< energy, contacts, walls, particles
   std::vector<long long> particleIds;  ///< empty = all
   std::string particlesLayout = "per_interval";  ///< or "single"

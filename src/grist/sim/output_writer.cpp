@@ -124,6 +124,7 @@ bool OutputWriter::isGristOutput(const std::string& folder, const std::string& n
            startsEnds("walls_", ".vtp");
   if (folder == "particles") return startsEnds("particles_", ".csv");
   if (folder == "checkpoints") return startsEnds("checkpoint_", ".grist");
+  if (folder == "plots") return name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;  // grist plot
   return false;
 }
 
@@ -134,7 +135,7 @@ void OutputWriter::removeStaleOutput() {
   // user put there stays.
   namespace fs = std::filesystem;
   std::error_code ec;
-  for (const char* sub : {"", "vtk", "particles", "checkpoints"}) {
+  for (const char* sub : {"", "vtk", "particles", "checkpoints", "plots"}) {
     const fs::path d = dir_ / sub;
     if (!fs::is_directory(d, ec)) continue;
     std::vector<fs::path> doomed;
