@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages grist needs to build, test and benchmark.
+# Installs the Debian packages grist needs to build, test, benchmark and plot
+# (grist plot: python3 with matplotlib and numpy).
 # Does nothing when they are all present; otherwise runs apt-get update once
 # and installs the missing ones. Run as root (or with sudo).
 set -euo pipefail
@@ -8,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libyaml-cpp-dev libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-numpy python3-yaml
+  python3 python3-numpy python3-yaml python3-matplotlib
 )
 
 missing=()
