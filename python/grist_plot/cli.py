@@ -6,7 +6,6 @@ missing or garbled; the other figures are still written); 1 matplotlib or
 numpy missing. Unknown measurement types are skipped with a note."""
 
 import os
-import re
 import sys
 
 USAGE = "usage: python3 -m grist_plot OUTDIR   (writes OUTDIR/plots/*.png)"
@@ -27,12 +26,6 @@ def _plotters():
         "bulk_density": scalar.plot,
         "bed_height": scalar.plot,
     }
-
-
-def file_stem(name):
-    """A measurement name as a file name: anything but letters, digits, '-', '_' and '.' becomes '_'."""
-    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", str(name)).lstrip(".")
-    return stem or "measurement"
 
 
 def _error(msg):
@@ -92,7 +85,7 @@ def main(argv=None):
                 print(f"note: measurement '{name}' of type '{kind}': no figure for this type, skipped",
                       file=sys.stderr)
                 continue
-            attempt(f"measurement '{name}'", plot, outdir, plots_dir, scenario, file_stem(name), entry)
+            attempt(f"measurement '{name}'", plot, outdir, plots_dir, scenario, str(name), entry)
         if os.path.exists(os.path.join(outdir, "energy.csv")):
             attempt("energy", series.plot_energy, outdir, plots_dir, scenario)
         if os.path.exists(os.path.join(outdir, "walls.csv")):
@@ -112,7 +105,7 @@ def main(argv=None):
                 _error(f"{summary_path}: measurements.{name}: expected an object")
                 failed += 1
                 continue
-            attempt(f"repeats of '{name}'", repeats.plot, plots_dir, summary, file_stem(name), entry)
+            attempt(f"repeats of '{name}'", repeats.plot, plots_dir, summary, str(name), entry)
 
     for path in written:
         print(path)

@@ -4,6 +4,7 @@ and writing a PNG atomically (a reader never sees half a figure)."""
 import csv
 import json
 import os
+import re
 
 import matplotlib
 
@@ -124,8 +125,15 @@ def figure(nrows=1, ncols=1, width=7.0, height=4.5):
     return fig, axes
 
 
-def save(fig, plots_dir, stem):
-    """Writes plots_dir/<stem>.png via a temporary name and a rename; returns the path."""
+def file_stem(name):
+    """A measurement name as a file name: anything but letters, digits, '-', '_' and '.' becomes '_'."""
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", str(name)).lstrip(".")
+    return stem or "measurement"
+
+
+def save(fig, plots_dir, name):
+    """Writes plots_dir/<file_stem(name)>.png via a temporary name and a rename; returns the path."""
+    stem = file_stem(name)
     os.makedirs(plots_dir, exist_ok=True)
     final = os.path.join(plots_dir, f"{stem}.png")
     tmp = os.path.join(plots_dir, f".{stem}.png.tmp.{os.getpid()}")

@@ -19,6 +19,7 @@ import unittest
 import numpy as np
 
 from grist_plot import cli
+from grist_plot.common import file_stem
 from grist_plot.discharge import flow_rate
 from grist_plot.force_displacement import energy_area
 from grist_plot.heap import fit_segment
@@ -152,6 +153,14 @@ class TestFolder(unittest.TestCase, PngChecks):
             self.assertIn("'psd'", err)
             self.assertFalse(os.path.exists(os.path.join(d, "plots", "odd.png")))
 
+    def test_a_name_that_is_no_file_name_gets_a_safe_one(self):
+        with tempfile.TemporaryDirectory() as d:
+            write_json(os.path.join(d, "results.json"), {"name": "x", "measurements": {
+                "../bed height": {"type": "bed_height", "value": 0.01, "unit": "m"}}})
+            rc, out, err = run_main(d)
+            self.assertEqual(rc, 0, err)
+            self.assertEqual(out.split(), [os.path.join(d, "plots", "_bed_height.png")])
+
     def test_missing_csv_is_named_and_the_rest_still_drawn(self):
         with tempfile.TemporaryDirectory() as d:
             full_folder(d)
@@ -239,8 +248,8 @@ class TestHelpers(unittest.TestCase):
         self.assertAlmostEqual(std, math.sqrt(7 / 3), places=14)  # (16/9 + 1/9 + 25/9) / 2
 
     def test_measurement_names_become_safe_file_names(self):
-        self.assertEqual(cli.file_stem("a/b c"), "a_b_c")
-        self.assertEqual(cli.file_stem("../x"), "_x")
+        self.assertEqual(file_stem("a/b c"), "a_b_c")
+        self.assertEqual(file_stem("../x"), "_x")
 
 
 if __name__ == "__main__":
