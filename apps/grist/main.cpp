@@ -13,6 +13,7 @@
 #include "grist/sim/run_record.hpp"
 #include "grist/sim/simulation.hpp"
 #include "repeat_command.hpp"
+#include "plot_command.hpp"
 
 namespace {
 
@@ -78,6 +79,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
   const std::optional<std::uint64_t> seed = seedText ? std::optional(grist::parseSeed(*seedText)) : std::nullopt;
   grist::Scenario s = grist::loadScenario(file);
   if (seed) s.seed = *seed;
+  const bool plots = s.output.plots;
   if (!tc.warning.empty()) std::fprintf(stderr, "warning: %s\n", tc.warning.c_str());
   if (!quiet && !tc.note.empty()) std::fprintf(stderr, "threads: %s\n", tc.note.c_str());
   grist::RunOptions o;
@@ -112,6 +114,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
   const std::string dir = sim.run();
   fmt::print("finished: t = {:.6g} s, {} steps, {} particles; results in {}\n", sim.time(), sim.steps(),
              sim.particles().size(), (std::filesystem::path(dir) / "results.json").string());
+  if (plots) grist::plotAfterRun(dir);  // a failure warns; the results stand, exit 0
   return 0;
 }
 
@@ -144,6 +147,8 @@ int main(int argc, char** argv) {
   bool markdown = false;
   modelsCmd->add_flag("--markdown", markdown, "as the Markdown table of docs/physics.md");
   checkCmd->add_option("file", file, "scenario YAML file")->required();
+  CLI::App* plotCmd = app.add_subcommand("plot", "draw PNG figures of an output folder into FOLDER/plots");
+  plotCmd->add_option("folder", file, "output folder of a run (results.json) or of repeats (summary.json)")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -152,6 +157,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*checkCmd) return check(file);
+    if (*plotCmd) return grist::runPlotCommand(file);
     if (*modelsCmd) {
       fmt::print("{}", markdown ? grist::modelTableMarkdown() : grist::modelListText());
       return 0;

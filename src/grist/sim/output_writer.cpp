@@ -151,6 +151,7 @@ bool OutputWriter::isGristOutput(const std::string& folder, const std::string& n
   if (folder == "measurements")
     return name.find('/') == std::string::npos && name.rfind(".", 0) != 0 &&
            (startsEnds("", ".csv") || startsEnds("", ".vtp") || startsEnds("", ".vtk"));
+  if (folder == "plots") return name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;  // grist plot
   return false;
 }
 
@@ -162,6 +163,7 @@ void OutputWriter::removeStaleOutput() {
   namespace fs = std::filesystem;
   std::error_code ec;
   for (const char* sub : {"", "vtk", "particles", "checkpoints", "measurements"}) {
+  for (const char* sub : {"", "vtk", "particles", "checkpoints", "measurements", "plots"}) {
     const fs::path d = dir_ / sub;
     if (!fs::is_directory(d, ec)) continue;
     std::vector<fs::path> doomed;
