@@ -162,7 +162,6 @@ void OutputWriter::removeStaleOutput() {
   // user put there stays.
   namespace fs = std::filesystem;
   std::error_code ec;
-  for (const char* sub : {"", "vtk", "particles", "checkpoints", "measurements"}) {
   for (const char* sub : {"", "vtk", "particles", "checkpoints", "measurements", "plots"}) {
     const fs::path d = dir_ / sub;
     if (!fs::is_directory(d, ec)) continue;
