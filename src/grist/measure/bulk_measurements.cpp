@@ -30,10 +30,10 @@ nlohmann::json regionJson(const Region& g) {
 
 /// A measurement over a region that no particle reaches is no measurement:
 /// null with the reason, not 0 (a region off the bed, or every particle gone).
-void nullIfEmpty(nlohmann::json& r, double solid) {
+void nullIfEmpty(nlohmann::json& r, double solid, const MeasureSpec& m) {
   if (solid > 0) return;
   r["value"] = nullptr;
-  r["reason"] = "no particle in the region";
+  r["reason"] = "no particle in the region at the end of " + (m.at.empty() ? std::string("the run") : "stage '" + m.at + "'");
 }
 
 class RegionFraction final : public Measurement {
@@ -44,7 +44,7 @@ class RegionFraction final : public Measurement {
     const std::vector<double> w = sphereWeights(sim, density_);
     const double v = weightedVolumeIn(sim.particles(), g, &w) / g.volume();
     nlohmann::json r = {{"value", v}, {"unit", density_ ? "kg/m3" : "-"}, {"region", regionJson(g)}};
-    nullIfEmpty(r, v);
+    nullIfEmpty(r, v, spec());
     return r;
   }
 
