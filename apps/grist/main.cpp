@@ -44,6 +44,10 @@ int check(const std::string& file) {
                t.meanVolume(), t.density(m), t.meanVolume() * t.density(m));
   }
   fmt::print("walls           {}\n", s.walls.size());
+  for (const auto& m : s.measures)
+    fmt::print("measure         {}: {}, taken at the end of {}{}\n", m.name, m.type,
+               m.at.empty() ? std::string("the run") : "stage '" + m.at + "'",
+               m.interval > 0 ? fmt::format(", every {} s into measurements/{}.csv", m.interval, m.name) : "");
   fmt::print("particles       {} planned ({:.4g} kg) at start, about {:.4g} over the run\n", d.plannedParticles,
              d.plannedMass, d.estimate.totalBodies);
   for (std::size_t k = 0; k < s.inserts.size(); ++k) {

@@ -18,7 +18,7 @@ namespace {
 
 struct Track {
   std::int64_t id = 0;
-  bool touching = false, falling = true;
+  bool touching = false;
   Vec3 lastFree;               ///< velocity at the last step without contact
   double release = 0;          ///< height along n when the run began (or apex before the first impact)
   double touch = NAN;          ///< height along n at the first contact
@@ -45,6 +45,14 @@ class Restitution final : public Measurement {
 
   void afterStep(const Simulation& sim, MeasureFiles&) override {
     const Grains g(sim);
+    // Followed grains inserted after the start join when they appear.
+    if (tracks_.size() < spec().particleIds.size())
+      for (long long id : spec().particleIds) {
+        bool known = false;
+        for (const auto& t : tracks_) known = known || t.id == id;
+        if (const long long k = g.indexOf(id); !known && k >= 0)
+          tracks_.push_back(startTrack(g, static_cast<std::size_t>(k)));
+      }
     for (auto& t : tracks_) {
       const long long k = g.indexOf(t.id);
       if (k < 0) continue;  // left the domain
@@ -112,7 +120,7 @@ class Restitution final : public Measurement {
     nlohmann::json tr = nlohmann::json::array(), imp = nlohmann::json::array(), pend = nlohmann::json::array();
     auto num = [](double v) { return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v); };
     for (const auto& t : tracks_)
-      tr.push_back({t.id, t.touching, t.falling, t.lastFree.x, t.lastFree.y, t.lastFree.z, t.release, num(t.touch),
+      tr.push_back({t.id, t.touching, t.lastFree.x, t.lastFree.y, t.lastFree.z, t.release, num(t.touch),
                     num(t.apex), t.impacts});
     for (const auto& m : impacts_) imp.push_back({m.time, m.vIn, m.vOut});
     for (const auto& p : pendingIn_) pend.push_back({p.id, p.time, p.vIn});
@@ -122,9 +130,9 @@ class Restitution final : public Measurement {
     auto num = [](const nlohmann::json& v) { return v.is_null() ? NAN : v.get<double>(); };
     tracks_.clear();
     for (const auto& a : j.at("tracks"))
-      tracks_.push_back({a.at(0).get<std::int64_t>(), a.at(1).get<bool>(), a.at(2).get<bool>(),
-                         Vec3{a.at(3).get<double>(), a.at(4).get<double>(), a.at(5).get<double>()},
-                         a.at(6).get<double>(), num(a.at(7)), num(a.at(8)), a.at(9).get<int>()});
+      tracks_.push_back({a.at(0).get<std::int64_t>(), a.at(1).get<bool>(),
+                         Vec3{a.at(2).get<double>(), a.at(3).get<double>(), a.at(4).get<double>()},
+                         a.at(5).get<double>(), num(a.at(6)), num(a.at(7)), a.at(8).get<int>()});
     impacts_.clear();
     for (const auto& a : j.at("impacts"))
       impacts_.push_back({a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()});
