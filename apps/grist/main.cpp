@@ -9,6 +9,7 @@
 #include "grist/core/constants.hpp"
 #include "grist/core/error.hpp"
 #include "grist/core/thread_policy.hpp"
+#include "grist/scenario/plausibility.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/run_record.hpp"
 #include "grist/sim/simulation.hpp"
@@ -66,8 +67,7 @@ int check(const std::string& file) {
              s.timestep.automatic ? fmt::format("auto, {} x Rayleigh", s.timestep.value) : std::string("given"));
   fmt::print("collision time  {:.4g} s (Hertz, smallest pair at {:.3g} m/s) = {:.0f} steps\n", d.collisionTime,
              d.expectedSpeed, d.collisionTime / d.timestep);
-  double total = 0;
-  for (const auto& st : s.stages) total += st.duration > 0 ? st.duration : st.maxTime;
+  const double total = grist::plannedDuration(s);
   fmt::print("simulated time  up to {:.4g} s = {:.0f} steps\n", total, total / d.timestep);
   fmt::print("wall time       about {} on one thread ({:.3g} particle-steps at {:.2g} s each, measured by the "
              "settle benchmark, docs/performance.md)\n",

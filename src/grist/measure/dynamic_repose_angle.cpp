@@ -11,23 +11,18 @@
 
 #include "grist/analysis/drum_surface.hpp"
 #include "grist/measure/measurement_types.hpp"
+#include "grist/scenario/plausibility.hpp"
 #include "grist/sim/simulation.hpp"
 
 namespace grist {
 
 namespace {
 
-double plannedEnd(const Scenario& s) {
-  double t = 0;
-  for (const auto& g : s.stages) t += g.duration > 0 ? g.duration : g.maxTime;
-  return t;
-}
-
 class DynamicReposeAngle final : public Measurement {
  public:
   DynamicReposeAngle(const MeasureSpec& s, const Simulation& sim) : Measurement(s) {
     interval_ = s.interval > 0 ? s.interval : 0.05;
-    start_ = s.windowStart >= 0 ? s.windowStart : 0.5 * plannedEnd(sim.scenario());
+    start_ = s.windowStart >= 0 ? s.windowStart : 0.5 * plannedDuration(sim.scenario());
     end_ = s.windowEnd >= 0 ? s.windowEnd : std::numeric_limits<double>::infinity();
     drum_ = s.drumWall.empty() ? -1 : measuredWall(sim.scenario(), s.drumWall);
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "grist/io/yaml_reader.hpp"
+#include "grist/scenario/plausibility.hpp"
 #include "grist/scenario/scenario.hpp"
 
 namespace grist {
@@ -38,12 +39,6 @@ void checkStage(const std::string& stage, const SourceLocation& where, const Sce
               near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
 }
 
-/// The planned end of the run: every stage at its duration or max_time (s).
-double plannedEnd(const Scenario& s) {
-  double t = 0;
-  for (const auto& g : s.stages) t += g.duration > 0 ? g.duration : g.maxTime;
-  return t;
-}
 
 }  // namespace
 
@@ -208,7 +203,7 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
         throw Error(m.whereParticles, fmt::format("particle ids from 0 to {} (the planned particles)", planned - 1),
                     fmt::format("{}", id));
   }
-  const double end = plannedEnd(s);
+  const double end = plannedDuration(s);
   if (m.windowStart >= 0 && end > 0 && m.windowStart >= end)
     throw Error(m.whereWindow, fmt::format("a window that starts before the run's planned end ({} s)", end),
                 fmt::format("a start at {} s", m.windowStart));
