@@ -13,8 +13,9 @@ def plot(outdir, plots_dir, scenario, name, entry):
     impacts = [i for i in (entry.get("impacts") or []) if isinstance(i, dict)]
     t = np.array([number(i, "time") or np.nan for i in impacts])
     e = np.array([number(i, "e") or np.nan for i in impacts])
-    vin = np.array([number(i, "v_in") or np.nan for i in impacts])
-    vout = np.array([number(i, "v_out") or np.nan for i in impacts])
+    # v_in and v_out are velocities along the impact normal (v_in < 0): plot the speeds
+    vin = np.abs(np.array([number(i, "v_in") or np.nan for i in impacts]))
+    vout = np.abs(np.array([number(i, "v_out") or np.nan for i in impacts]))
     if impacts:
         ax_e.plot(t, e, "o", color="C0", label="impact")
         ax_v.plot(vin, vout, "o", color="C0", label="impact")
