@@ -44,7 +44,9 @@ grist_test(test_plausibility unit unit/test_plausibility.cpp)
 # scenario that is not in it (or the list names one that is gone).
 set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fill rig_lifted_cylinder rig_measuring_cylinder
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
-                   wheat_measuring_cylinder rice_hopper_fill_quick)
+                   wheat_measuring_cylinder rice_hopper_fill_quick
+                   rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
+                   rice_compression)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
@@ -117,5 +119,8 @@ add_test(NAME python_grist_plot
          COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_grist_plot.py)
 set_tests_properties(python_grist_plot PROPERTIES LABELS unit
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+add_test(NAME lab_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lab_examples.sh $<TARGET_FILE:grist>
+                                   ${PROJECT_SOURCE_DIR}/examples)
+set_tests_properties(lab_examples PROPERTIES LABELS verification)
 add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_plot PROPERTIES LABELS unit)
