@@ -38,6 +38,10 @@ grist_test(test_neighbor_list unit unit/test_neighbor_list.cpp)
 grist_test(test_run_guards unit unit/test_run_guards.cpp)
 grist_test(test_thread_policy unit unit/test_thread_policy.cpp)
 grist_test(test_plausibility unit unit/test_plausibility.cpp)
+grist_test(test_tavares verification verification/test_tavares.cpp)
+grist_test(test_ab_t10 unit unit/test_ab_t10.cpp)
+grist_test(test_fragment_sizes verification verification/test_fragment_sizes.cpp)
+grist_test(test_psd unit unit/test_psd.cpp)
 
 # Every example scenario must pass validation (`grist check` exits 0). The
 # list is explicit; example_list_complete fails when examples/ holds a

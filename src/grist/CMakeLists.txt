@@ -18,6 +18,11 @@ add_library(grist_lib STATIC
   contact/model_registry.cpp
   contact/restitution_map.cpp
   integrate/timestep.cpp
+  breakage/tavares.cpp
+  breakage/ab_t10.cpp
+  breakage/incomplete_beta.cpp
+  breakage/fragment_sizes.cpp
+  breakage/psd.cpp
   analysis/bulk_measures.cpp
   analysis/surface_profile.cpp
   analysis/repose_angle.cpp
