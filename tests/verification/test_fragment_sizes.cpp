@@ -52,6 +52,7 @@ namespace {
 struct Aggregate {
   std::vector<double> sieves, passed;
   double total = 0;
+  double countMid = 0;  // fragments with 0.02 L <= x < 0.05 L
 };
 // Breaks `count` parents and sums the progeny mass below each sieve (x/L).
 Aggregate breakMany(const FragmentSizeDistribution& psd, double minRel, int count, std::vector<double> sieves) {
@@ -67,6 +68,7 @@ Aggregate breakMany(const FragmentSizeDistribution& psd, double minRel, int coun
       EXPECT_GE(f.size, minRel * L);
       EXPECT_NEAR(f.mass, M * std::pow(f.size / L, 3), 1e-12 * f.mass);
       sum += f.mass;
+      if (f.size >= 0.02 * L && f.size < 0.05 * L) a.countMid += 1;
       for (std::size_t k = 0; k < sieves.size(); ++k)
         if (f.size < sieves[k] * L) a.passed[k] += f.mass;
     }
@@ -97,6 +99,10 @@ TEST(SampleFragments, ManyBreakagesReproduceT10AndTheGaudinSchumannSlope) {
   }
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   EXPECT_NEAR(slope / alpha, 1.0, 0.02);
+  // The number of fragments: per unit parent mass, M p(x) / m(x) integrates
+  // to alpha / (alpha - 3) [x^(alpha - 3)] between 0.02 and 0.05 (x in L).
+  const double perBreakage = alpha / (alpha - 3) * (std::pow(0.05, alpha - 3) - std::pow(0.02, alpha - 3));
+  EXPECT_NEAR(a.countMid / 2000 / perBreakage, 1.0, 0.02);
 }
 
 TEST(SampleFragments, FinesAreTheMassBelowTheMinimumSize) {
