@@ -44,7 +44,7 @@ grist_test(test_plausibility unit unit/test_plausibility.cpp)
 # scenario that is not in it (or the list names one that is gone).
 set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fill rig_lifted_cylinder rig_measuring_cylinder
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
-                   wheat_measuring_cylinder rice_hopper_fill_quick)
+                   wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
@@ -119,3 +119,24 @@ set_tests_properties(python_grist_plot PROPERTIES LABELS unit
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
 add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_plot PROPERTIES LABELS unit)
+
+# Beverloo's law for a flat-bottomed bin (issue 11, item 5): two orifices in
+# CI (about 80 s on one core), all three in the opt-in calibration label.
+add_executable(test_beverloo_discharge verification/test_beverloo_discharge.cpp)
+target_link_libraries(test_beverloo_discharge PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
+target_compile_options(test_beverloo_discharge PRIVATE ${GRIST_OPT_FLAGS})
+add_test(NAME test_beverloo_discharge COMMAND test_beverloo_discharge --gtest_filter=BeverlooDischarge.OrificesOf6dAnd7p5d)
+set_tests_properties(test_beverloo_discharge PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME calibration_beverloo_three_orifices COMMAND test_beverloo_discharge)
+set_tests_properties(calibration_beverloo_three_orifices PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Heap angle against rolling and sliding friction (issue 11, item 6): end
+# points and middle over two seeds in CI, every friction over three seeds in
+# the opt-in calibration label.
+add_executable(test_heap_friction_trend verification/test_heap_friction_trend.cpp)
+target_link_libraries(test_heap_friction_trend PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
+target_compile_options(test_heap_friction_trend PRIVATE ${GRIST_OPT_FLAGS})
+add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.EndPointsAndMiddleOverTwoSeeds)
+set_tests_properties(test_heap_friction_trend PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME calibration_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.AllFrictionsOverThreeSeeds)
+set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
