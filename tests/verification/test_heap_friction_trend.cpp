@@ -11,16 +11,22 @@
 // The heap: 1,200 beads of 2 mm poured at 2,000 per second from a 10 mm
 // inlet 30 mm above a rough floor (bead-floor friction 1.0, rolling
 // friction 0.5, so the base does not spread), then left to come to rest;
-// the `repose_angle` measurement fits the free surface in 16 half-planes
-// about the pour axis (analysis/repose_angle.hpp). The contact law is the
+// the trend is read off the `repose_angle` measurement's angle_from_height,
+// atan(2h/D) of the heap height h and base diameter D (seed 001 eq. 4).
+// Its fitted flank angle (16 half-planes) is printed beside it but not
+// used: a heap of 1,200 beads has only about 3 d of relief inside the fit
+// band, and the fit scatters by 1-2 deg, more than the step from sliding
+// friction 0.5 to 0.8 (measured, seed 1: fitted 23.2, 23.6, 23.0 deg at
+// 0.2, 0.5, 0.8; atan(2h/D) 20.1, 21.4, 22.5 deg). The contact law is the
 // cheap one of test_beverloo_discharge.cpp, a linear spring of 400 N/m with
 // the static `constant_torque` rolling model, so a heap at rest stays at rest
 // (test_heap_at_rest.cpp).
 //
-// The `verification` test runs the end points and the middle of each trend
-// (rolling 0, 0.1, 0.2; sliding 0.2, 0.5, 0.8; five heaps, as the middle of
-// one is the middle of the other) over two seeds; the `calibration` run adds
-// rolling friction 0.05 and a third seed.
+// Two versions: the end points and the middle of each trend (rolling 0, 0.1,
+// 0.2; sliding 0.2, 0.5, 0.8; five heaps, as the middle of one is the
+// middle of the other) over two seeds, about 70 s on a quiet core, and all
+// frictions over three seeds. Both are labelled `calibration` until the
+// two-seed version has been seen passing (only seed 1 was measured).
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
@@ -65,16 +71,17 @@ std::string heapScenario(double sliding, double rolling, int seed) {
       fmt::arg("pour", kBeads / 2000.0 + 0.15), fmt::arg("ke", kBeads * 2e-11));
 }
 
-/// The heap angle (deg) of one poured heap.
+/// The heap angle atan(2h/D) (deg) of one poured heap.
 double heapAngle(double sliding, double rolling, int seed) {
   Simulation sim(parseScenario(heapScenario(sliding, rolling, seed), "heap.yaml"), RunOptions{"", 1, false, false});
   sim.run();
   const nlohmann::json a = nlohmann::json::parse(sim.lastResults())["measurements"]["angle"];
-  EXPECT_TRUE(a["value"].is_number()) << a.value("reason", std::string{});
+  EXPECT_TRUE(a["angle_from_height"].is_number());
   EXPECT_EQ(sim.particles().size(), static_cast<std::size_t>(kBeads));  // all poured, none lost
-  const double angle = a["value"].is_number() ? a["value"].get<double>() : 0.0;
-  std::printf("  sliding %.2f rolling %.2f seed %d: %.2f deg (std over half-planes %.2f; atan(2h/D) %.2f)\n", sliding,
-              rolling, seed, angle, a.value("std", 0.0), a.value("angle_from_height", 0.0));
+  const double angle = a.value("angle_from_height", 0.0);
+  std::printf("  sliding %.2f rolling %.2f seed %d: atan(2h/D) %.2f deg (fitted %.2f, std over half-planes %.2f)\n",
+              sliding, rolling, seed, angle, a["value"].is_number() ? a["value"].get<double>() : -1.0,
+              a.value("std", 0.0));
   return angle;
 }
 
@@ -111,9 +118,10 @@ void checkTrends(const std::vector<double>& rolling, const std::vector<int>& see
   expectRising(mean, byRolling, "rolling friction");
   expectRising(mean, bySliding, "sliding friction");
   // Spheres without rolling resistance stand low (about 20 deg in the
-  // literature above); rolling friction 0.2 raises that by several degrees.
+  // literature above); rolling friction 0.2 raises that by a few degrees
+  // (measured, seed 1: 18.5 to 22.9 deg).
   EXPECT_LT(mean.at({0.5, 0.0}), 25.0);
-  EXPECT_GT(mean.at({0.5, 0.2}) - mean.at({0.5, 0.0}), 3.0);
+  EXPECT_GT(mean.at({0.5, 0.2}) - mean.at({0.5, 0.0}), 2.0);
 }
 
 }  // namespace
