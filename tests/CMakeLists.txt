@@ -121,7 +121,7 @@ add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TA
 set_tests_properties(cli_plot PROPERTIES LABELS unit)
 
 # Beverloo's law for a flat-bottomed bin (issue 11, item 5): two orifices in
-# CI (about 80 s on one core), all three in the opt-in calibration label.
+# CI (89 s of CPU time measured), all three in the opt-in calibration label.
 add_executable(test_beverloo_discharge verification/test_beverloo_discharge.cpp)
 target_link_libraries(test_beverloo_discharge PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
 target_compile_options(test_beverloo_discharge PRIVATE ${GRIST_OPT_FLAGS})

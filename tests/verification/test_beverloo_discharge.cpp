@@ -27,9 +27,9 @@
 // bed's weight stays below 1 % of d (measured: about 0.1 %). The time step
 // is a tenth of the spring's collision time pi sqrt(m*/k).
 //
-// Cost: D0 = 6 d (about 5,300 beads) and 7.5 d (9,300) take about 30 s and
-// 50 s on one core; they are the `verification` test. D0 = 9 d (15,000
-// beads, about 90 s) is added in the `calibration` run of all three.
+// Cost: D0 = 6 d (about 5,300 beads) and 7.5 d (9,300) took 89 s of CPU time
+// together on one core; they are the `verification` test. D0 = 9 d (15,000
+// beads, 103 s) is added in the `calibration` run of all three.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
