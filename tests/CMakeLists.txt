@@ -140,13 +140,12 @@ add_test(NAME calibration_beverloo_three_orifices COMMAND test_beverloo_discharg
 set_tests_properties(calibration_beverloo_three_orifices PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Heap angle against rolling and sliding friction (issue 11, item 6): end
-# points and middle over two seeds, and every friction over three seeds.
-# Both opt-in (calibration) until the first has been seen passing; then
-# give test_heap_friction_trend the label verification.
+# points and middle over two seeds (verification, about 2 min on one core),
+# and every friction over three seeds (calibration, opt-in).
 add_executable(test_heap_friction_trend verification/test_heap_friction_trend.cpp)
 target_link_libraries(test_heap_friction_trend PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
 target_compile_options(test_heap_friction_trend PRIVATE ${GRIST_OPT_FLAGS})
 add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.EndPointsAndMiddleOverTwoSeeds)
-set_tests_properties(test_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
+set_tests_properties(test_heap_friction_trend PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME calibration_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.AllFrictionsOverThreeSeeds)
 set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -24,9 +24,9 @@
 //
 // Two versions: the end points and the middle of each trend (rolling 0, 0.1,
 // 0.2; sliding 0.2, 0.5, 0.8; five heaps, as the middle of one is the
-// middle of the other) over two seeds, about 70 s on a quiet core, and all
-// frictions over three seeds. Both are labelled `calibration` until the
-// two-seed version has been seen passing (only seed 1 was measured).
+// middle of the other) over two seeds (verification: 114 s CPU at load 9;
+// docs/verification.md has the angles), and all frictions over three seeds
+// (calibration, opt-in).
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
