@@ -119,3 +119,6 @@ set_tests_properties(python_grist_plot PROPERTIES LABELS unit
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
 add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_plot PROPERTIES LABELS unit)
+
+# The measurements (issue 11) against closed forms, restarts and bad input.
+grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
