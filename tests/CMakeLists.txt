@@ -123,3 +123,4 @@ set_tests_properties(cli_plot PROPERTIES LABELS unit)
 # The measurements (issue 11) against closed forms, restarts and bad input.
 grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
 grist_test(test_restitution_drop verification verification/test_restitution_drop.cpp)
+grist_test(test_force_displacement verification verification/test_force_displacement.cpp)
