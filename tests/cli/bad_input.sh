@@ -200,6 +200,18 @@ stages:"
   grep -q '"reason": "no particle in the region at the end of the run"' "$tmp/out_empty/results.json"; } ||
   fail "emptymeasure: value not null with a reason: $(grep -A3 '"air"' "$tmp/out_empty/results.json")"
 
+# A measurement taken at a stage that does not exist, and one on a wall that
+# does not move: refused by check and run (exit 2) with the line and key
+# (every measure error is in tests/unit/test_measure_errors.cpp).
+mutate measureat "stages:" "measure:
+  - {type: bed_height, at: fal}
+stages:"
+expect_bad measureat "$(line_of "$tmp/measureat.yaml" "at: fal")" "measure[0].at" "did you mean 'fall'?"
+mutate measurewall "stages:" "measure:
+  - {type: sliding_angle, wall: bin}
+stages:"
+expect_bad measurewall "$(line_of "$tmp/measurewall.yaml" "wall: bin")" "measure[0].wall" "'bin', which does not move"
+
 # A file that does not exist.
 "$GRIST" check "$tmp/nope.yaml" >/dev/null 2>"$tmp/stderr"
 rc=$?
