@@ -126,3 +126,4 @@ grist_test(test_restitution_drop verification verification/test_restitution_drop
 grist_test(test_force_displacement verification verification/test_force_displacement.cpp)
 grist_test(test_discharge unit unit/test_discharge.cpp)
 grist_test(test_measure_errors unit unit/test_measure_errors.cpp)
+grist_test(test_measure_restart verification verification/test_measure_restart.cpp)
