@@ -127,3 +127,4 @@ grist_test(test_force_displacement verification verification/test_force_displace
 grist_test(test_discharge unit unit/test_discharge.cpp)
 grist_test(test_measure_errors unit unit/test_measure_errors.cpp)
 grist_test(test_measure_restart verification verification/test_measure_restart.cpp)
+grist_test(test_measure_null_reasons verification verification/test_measure_null_reasons.cpp)
