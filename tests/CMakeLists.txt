@@ -149,3 +149,11 @@ add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend --gtest_
 set_tests_properties(test_heap_friction_trend PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME calibration_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.AllFrictionsOverThreeSeeds)
 set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
+# The measurements (issue 11) against closed forms, restarts and bad input.
+grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
+grist_test(test_restitution_drop verification verification/test_restitution_drop.cpp)
+grist_test(test_force_displacement verification verification/test_force_displacement.cpp)
+grist_test(test_discharge unit unit/test_discharge.cpp)
+grist_test(test_measure_errors unit unit/test_measure_errors.cpp)
+grist_test(test_measure_restart verification verification/test_measure_restart.cpp)
+grist_test(test_measure_null_reasons verification verification/test_measure_null_reasons.cpp)
