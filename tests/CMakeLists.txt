@@ -44,7 +44,7 @@ grist_test(test_plausibility unit unit/test_plausibility.cpp)
 # scenario that is not in it (or the list names one that is gone).
 set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fill rig_lifted_cylinder rig_measuring_cylinder
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
-                   wheat_measuring_cylinder rice_hopper_fill_quick)
+                   wheat_measuring_cylinder rice_hopper_fill_quick rice_lifted_cylinder rice_wedge_hopper)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
