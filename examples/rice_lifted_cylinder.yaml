@@ -19,13 +19,16 @@
 # out of reach on two cores.
 #
 # Reduced to run in minutes (docs/experiments.md gives what each reduction
-# changes): 600 grains instead of 3,500 (a bed about 25 mm deep instead of
+# changes): 600 grains instead of 3,500 (a bed about 21 mm deep instead of
 # the full tube), lifted at 40 mm/s instead of 1 mm/s, over 35 mm (past the
 # top of the bed). The lift-speed sweep at a softened modulus is in
 # docs/experiments.md.
 #
-# Measured (docs/experiments.md): see there. Lab: 31.04 +/- 0.21 deg;
-# the paper's EDEM run: 31.29 +/- 0.41 deg.
+# Lab: 31.04 +/- 0.21 deg; the paper's EDEM run: 31.29 +/- 0.41 deg.
+# Not yet run to the end as it stands (estimate: 12 min on one thread).
+# Measured with G / 100 (shear_modulus: 0.865e6), all else as here:
+# 18.0 +/- 2.1 deg at 40 mm/s (107 s CPU), 20.3 +/- 3.1 deg at 20 mm/s:
+# 11-13 deg below the lab (docs/experiments.md says what may cause it).
 simulation: {name: rice-lifted-cylinder, seed: 3, gravity: [0, 0, -9.81], timestep: {auto: 0.25},
              domain: {min: [-0.07, -0.07, -0.005], max: [0.07, 0.07, 0.11]}, skin: 0.3}
 materials:

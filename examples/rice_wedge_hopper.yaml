@@ -16,8 +16,10 @@
 # Reduced to run in minutes on two cores (docs/experiments.md says what each
 # reduction changes):
 # - 300 grains instead of 5,000: a bed about 20 mm above the orifice
-#   instead of 95-105 mm, so the discharge time is that of 300 grains
-#   (the paper's 5,000 empty at the same rate, about 17 times as long);
+#   (estimate) instead of 95-105 mm, so the discharge time is that of 300
+#   grains (5,000 would take about 17 times as long if the mass flow rate
+#   held, as Beverloo's law has it; not run), and the pile is too low for an
+#   angle (docs/experiments.md);
 # - Young's modulus 2 MPa instead of their 200 MPa (E / 100: a time step
 #   ten times longer; docs/grain_parameters.md, "Softening the grains for
 #   speed").
@@ -26,6 +28,9 @@
 #
 # The paper gives its lab discharge time and pile angle only as a figure
 # (their Fig. 2), not as numbers, so no `reference:` is given here.
+#
+# Measured (one thread, docs/experiments.md): discharge time 0.130 s, mass
+# flow 0.0712 kg/s; 50 s of CPU time (527 s wall on the shared machine).
 simulation: {name: rice-wedge-hopper, seed: 4, gravity: [0, 0, -9.81], timestep: {auto: 0.25},
              domain: {min: [-0.08, -0.06, -0.005], max: [0.08, 0.08, 0.18]}, skin: 0.3}
 materials:

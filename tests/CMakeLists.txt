@@ -79,6 +79,8 @@ add_test(NAME cli_interrupt_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 set_tests_properties(cli_interrupt_resume PROPERTIES LABELS verification)
 add_test(NAME cli_models_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/models_table.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_models_table PROPERTIES LABELS unit)
+add_test(NAME cli_rice_grain_mass COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rice_grain_mass.sh $<TARGET_FILE:grist>)
+set_tests_properties(cli_rice_grain_mass PROPERTIES LABELS verification)
 
 grist_test(test_tangential_vibration verification verification/test_tangential_vibration.cpp)
 grist_test(test_sphere_sphere_rolling verification verification/test_sphere_sphere_rolling.cpp)
