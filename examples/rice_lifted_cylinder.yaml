@@ -27,8 +27,9 @@
 # Lab: 31.04 +/- 0.21 deg; the paper's EDEM run: 31.29 +/- 0.41 deg.
 # Not yet run to the end as it stands (estimate: 12 min on one thread).
 # Measured with G / 100 (shear_modulus: 0.865e6), all else as here:
-# 18.0 +/- 2.1 deg at 40 mm/s (107 s CPU), 20.3 +/- 3.1 deg at 20 mm/s:
-# 11-13 deg below the lab (docs/experiments.md says what may cause it).
+# 18.0 +/- 2.1 deg at 40 mm/s (107 s CPU), 20.3 +/- 3.1 deg at 20 mm/s,
+# 22.2 +/- 2.2 deg at 10 mm/s: 9-13 deg below the lab (docs/experiments.md
+# says what may cause it).
 simulation: {name: rice-lifted-cylinder, seed: 3, gravity: [0, 0, -9.81], timestep: {auto: 0.25},
              domain: {min: [-0.07, -0.07, -0.005], max: [0.07, 0.07, 0.11]}, skin: 0.3}
 materials:

@@ -17,9 +17,8 @@
 # reduction changes):
 # - 300 grains instead of 5,000: a bed about 20 mm above the orifice
 #   (estimate) instead of 95-105 mm, so the discharge time is that of 300
-#   grains (5,000 would take about 17 times as long if the mass flow rate
-#   held, as Beverloo's law has it; not run), and the pile is too low for an
-#   angle (docs/experiments.md);
+#   grains, and the pile (one to three grains high) is too low for an
+#   angle: 1,200 grains give 13.4 deg (docs/experiments.md);
 # - Young's modulus 2 MPa instead of their 200 MPa (E / 100: a time step
 #   ten times longer; docs/grain_parameters.md, "Softening the grains for
 #   speed").
