@@ -18,14 +18,16 @@
 # 2.661e-08 m3 and 2.89e-05 kg): the paper's 618-sphere scanned grain is
 # out of reach on two cores.
 #
-# Reduced to run in minutes (docs/experiments.md gives what each reduction
-# changes): 600 grains instead of 3,500 (a bed about 21 mm deep instead of
-# the full tube), lifted at 40 mm/s instead of 1 mm/s, over 35 mm (past the
+# Reduced to run in about 11 minutes on one thread (docs/experiments.md
+# gives what each reduction changes): 600 grains instead of 3,500 (a bed
+# about 21 mm deep instead of the full tube), lifted at 40 mm/s instead of 1 mm/s, over 35 mm (past the
 # top of the bed). The lift-speed sweep at a softened modulus is in
 # docs/experiments.md.
 #
 # Lab: 31.04 +/- 0.21 deg; the paper's EDEM run: 31.29 +/- 0.41 deg.
-# Not yet run to the end as it stands (estimate: 12 min on one thread).
+# Measured as it stands (one thread, 685 s CPU; the measured run wrote no
+# VTK, plots or contact_forces, which do not change the dynamics):
+# 22.6 +/- 5.8 deg over the 8 half-planes, arctan(2h/D) = 20.1 deg, heap 14.8 mm high, 81 mm across.
 # Measured with G / 100 (shear_modulus: 0.865e6), all else as here:
 # 18.0 +/- 2.1 deg at 40 mm/s (107 s CPU), 20.3 +/- 3.1 deg at 20 mm/s,
 # 22.2 +/- 2.2 deg at 10 mm/s: 9-13 deg below the lab (docs/experiments.md

@@ -29,7 +29,8 @@
 # (their Fig. 2), not as numbers, so no `reference:` is given here.
 #
 # Measured (one thread, docs/experiments.md): discharge time 0.130 s, mass
-# flow 0.0712 kg/s; 50 s of CPU time (527 s wall on the shared machine).
+# flow 0.0712 kg/s; 50 s of CPU time (527 s wall on the shared machine;
+# that run wrote no VTK or plots).
 simulation: {name: rice-wedge-hopper, seed: 4, gravity: [0, 0, -9.81], timestep: {auto: 0.25},
              domain: {min: [-0.08, -0.06, -0.005], max: [0.08, 0.08, 0.18]}, skin: 0.3}
 materials:
