@@ -50,7 +50,7 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
-                   rice_compression)
+                   rice_compression rice_lifted_cylinder rice_wedge_hopper)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
@@ -85,6 +85,8 @@ add_test(NAME cli_interrupt_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/
 set_tests_properties(cli_interrupt_resume PROPERTIES LABELS verification)
 add_test(NAME cli_models_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/models_table.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_models_table PROPERTIES LABELS unit)
+add_test(NAME cli_rice_grain_mass COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rice_grain_mass.sh $<TARGET_FILE:grist>)
+set_tests_properties(cli_rice_grain_mass PROPERTIES LABELS verification)
 
 grist_test(test_tangential_vibration verification verification/test_tangential_vibration.cpp)
 grist_test(test_sphere_sphere_rolling verification verification/test_sphere_sphere_rolling.cpp)
