@@ -11,6 +11,7 @@
 
 #include "grist/core/error.hpp"
 #include "grist/scenario/scenario.hpp"
+#include "scenario_text.hpp"
 
 using namespace grist;
 
@@ -46,30 +47,10 @@ measure:
   - {type: dynamic_repose_angle, name: dyn, drum: drum, window: [0.005, 0.015]}
 )";
 
-std::size_t occurrences(const std::string& text, const std::string& s) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(s); p != std::string::npos; p = text.find(s, p + 1)) ++n;
-  return n;
-}
-
 // The base with the single occurrence of `from` replaced by `to`.
-std::string mutate(const std::string& from, const std::string& to) {
-  EXPECT_EQ(occurrences(kBase, from), 1u) << "test bug: '" << from << "' must occur exactly once";
-  std::string t = kBase;
-  const std::size_t p = t.find(from);
-  if (p != std::string::npos) t.replace(p, from.size(), to);
-  return t;
-}
-
-// 1-based line of the single occurrence of `needle` in `text`.
-int lineOf(const std::string& text, const std::string& needle) {
-  EXPECT_EQ(occurrences(text, needle), 1u) << "test bug: '" << needle << "' must occur exactly once";
-  const std::size_t p = text.find(needle);
-  if (p == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t k = 0; k < p; ++k) line += text[k] == '\n';
-  return line;
-}
+std::string mutate(const std::string& from, const std::string& to) { return test::replaceOnce(kBase, from, to); }
+using test::lineOf;
+using test::occurrences;
 
 // Replace `from` by `to`; parseScenario must throw at the line of `to` (or of
 // `at` when given), naming `key`, with every fragment in the message.

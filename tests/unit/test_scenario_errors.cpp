@@ -10,6 +10,7 @@
 
 #include "grist/core/error.hpp"
 #include "grist/scenario/scenario.hpp"
+#include "scenario_text.hpp"
 
 using namespace grist;
 
@@ -40,30 +41,12 @@ measure:
   - {type: bed_height}
 )";
 
-std::size_t occurrences(const std::string& text, const std::string& s) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(s); p != std::string::npos; p = text.find(s, p + 1)) ++n;
-  return n;
-}
-
 // The base with the single occurrence of `from` replaced by `to`.
 std::string mutate(const std::string& from, const std::string& to, const std::string& base = kBase) {
-  EXPECT_EQ(occurrences(base, from), 1u) << "test bug: '" << from << "' must occur exactly once";
-  std::string t = base;
-  const std::size_t p = t.find(from);
-  if (p != std::string::npos) t.replace(p, from.size(), to);
-  return t;
+  return test::replaceOnce(base, from, to);
 }
-
-// 1-based line of the single occurrence of `needle` in `text`.
-int lineOf(const std::string& text, const std::string& needle) {
-  EXPECT_EQ(occurrences(text, needle), 1u) << "test bug: '" << needle << "' must occur exactly once";
-  const std::size_t p = text.find(needle);
-  if (p == std::string::npos) return -1;
-  int line = 1;
-  for (std::size_t k = 0; k < p; ++k) line += text[k] == '\n';
-  return line;
-}
+using test::lineOf;
+using test::occurrences;
 
 // parseScenario(text) must throw a grist::Error located at `line`, naming
 // `key`, whose message contains every fragment.
