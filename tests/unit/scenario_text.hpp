@@ -5,7 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <exception>
 #include <string>
+#include <vector>
+
+#include "grist/core/error.hpp"
+#include "grist/scenario/scenario.hpp"
 
 namespace grist::test {
 
@@ -32,6 +37,29 @@ inline int lineOf(const std::string& text, const std::string& needle) {
   int line = 1;
   for (std::size_t k = 0; k < p; ++k) line += text[k] == '\n';
   return line;
+}
+
+/// parseScenario(text, file) must throw a grist::Error located at `line`,
+/// naming `key`, with what was expected and found, whose message contains
+/// every fragment.
+inline void expectParseError(const std::string& text, const std::string& file, int line, const std::string& key,
+                             const std::vector<std::string>& fragments, const std::string& what0 = "") {
+  try {
+    parseScenario(text, file);
+    ADD_FAILURE() << "no error" << what0 << "; expected one at line " << line << " for key '" << key << "'";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.where().file, file) << what;
+    EXPECT_EQ(e.where().line, line) << what;
+    EXPECT_EQ(e.where().key, key) << what;
+    EXPECT_EQ(what.rfind(file + ":" + std::to_string(line) + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
+    EXPECT_FALSE(e.expected().empty()) << what;
+    EXPECT_FALSE(e.found().empty()) << what;
+    for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a grist::Error: " << e.what();
+  }
 }
 
 }  // namespace grist::test

@@ -58,21 +58,7 @@ void expectError(const std::string& from, const std::string& to, const std::stri
                  const std::vector<std::string>& fragments, const std::string& at = "") {
   const std::string text = mutate(from, to);
   const int line = lineOf(text, at.empty() ? to : at);
-  try {
-    parseScenario(text, kFile);
-    ADD_FAILURE() << "no error for '" << to << "'; expected one at line " << line << " for key '" << key << "'";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.where().file, kFile) << what;
-    EXPECT_EQ(e.where().line, line) << what;
-    EXPECT_EQ(e.where().key, key) << what;
-    EXPECT_EQ(what.rfind(kFile + ":" + std::to_string(line) + ": ", 0), 0u) << what;
-    EXPECT_FALSE(e.expected().empty()) << what;
-    EXPECT_FALSE(e.found().empty()) << what;
-    for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a grist::Error: " << e.what();
-  }
+  test::expectParseError(text, kFile, line, key, fragments, " for '" + to + "'");
 }
 
 }  // namespace

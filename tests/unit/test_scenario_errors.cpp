@@ -52,22 +52,7 @@ using test::occurrences;
 // `key`, whose message contains every fragment.
 void expectError(const std::string& text, int line, const std::string& key,
                  const std::vector<std::string>& fragments) {
-  try {
-    parseScenario(text, kFile);
-    ADD_FAILURE() << "no error; expected one at line " << line << " for key '" << key << "'";
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_EQ(e.where().file, kFile) << what;
-    EXPECT_EQ(e.where().line, line) << what;
-    EXPECT_EQ(e.where().key, key) << what;
-    EXPECT_EQ(what.rfind(kFile + ":" + std::to_string(line) + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find("key '" + key + "'"), std::string::npos) << what;
-    EXPECT_FALSE(e.expected().empty()) << what;
-    EXPECT_FALSE(e.found().empty()) << what;
-    for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "not a grist::Error: " << e.what();
-  }
+  test::expectParseError(text, kFile, line, key, fragments);
 }
 
 }  // namespace

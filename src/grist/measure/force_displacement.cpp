@@ -135,8 +135,8 @@ class ForceDisplacement final : public Measurement {
     if (spec().particleIds.empty())
       for (std::size_t k = 0; k < g.size(); ++k) m += g.mass(k);
     else
-      for (long long id : spec().particleIds)
-        if (const long long k = g.indexOf(id); k >= 0) m += g.mass(static_cast<std::size_t>(k));
+      for (const long long k : g.indicesOf(spec().particleIds))
+        if (k >= 0) m += g.mass(static_cast<std::size_t>(k));
     return m;
   }
 

@@ -4,6 +4,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <unordered_map>
+#include <vector>
 
 #include "grist/sim/simulation.hpp"
 
@@ -25,6 +27,17 @@ class Grains {
   }
   /// Index of the grain with this id, or -1.
   long long indexOf(std::int64_t id) const { return rigid_ ? sim_.bodyIndexOf(id) : sim_.indexOf(id); }
+  /// The index of each id (-1 for one that is gone) in one pass over the
+  /// grains: what a recorder calls every step (indexOf is a linear search).
+  template <class Id>
+  std::vector<long long> indicesOf(const std::vector<Id>& ids) const {
+    std::unordered_map<std::int64_t, std::size_t> slot;
+    for (std::size_t k = 0; k < ids.size(); ++k) slot.emplace(static_cast<std::int64_t>(ids[k]), k);
+    std::vector<long long> out(ids.size(), -1);
+    for (std::size_t k = 0; k < size(); ++k)
+      if (const auto it = slot.find(id(k)); it != slot.end()) out[it->second] = static_cast<long long>(k);
+    return out;
+  }
 
  private:
   const Simulation& sim_;

@@ -39,22 +39,27 @@ class Restitution final : public Measurement {
     if (spec().particleIds.empty())
       for (std::size_t k = 0; k < g.size(); ++k) tracks_.push_back(startTrack(g, k));
     else
-      for (long long id : spec().particleIds)
-        if (const long long k = g.indexOf(id); k >= 0) tracks_.push_back(startTrack(g, static_cast<std::size_t>(k)));
+      for (const long long k : g.indicesOf(spec().particleIds))
+        if (k >= 0) tracks_.push_back(startTrack(g, static_cast<std::size_t>(k)));
   }
 
   void afterStep(const Simulation& sim, MeasureFiles&) override {
     const Grains g(sim);
     // Followed grains inserted after the start join when they appear.
-    if (tracks_.size() < spec().particleIds.size())
-      for (long long id : spec().particleIds) {
+    if (tracks_.size() < spec().particleIds.size()) {
+      const std::vector<long long> at = g.indicesOf(spec().particleIds);
+      for (std::size_t n = 0; n < at.size(); ++n) {
         bool known = false;
-        for (const auto& t : tracks_) known = known || t.id == id;
-        if (const long long k = g.indexOf(id); !known && k >= 0)
-          tracks_.push_back(startTrack(g, static_cast<std::size_t>(k)));
+        for (const auto& t : tracks_) known = known || t.id == spec().particleIds[n];
+        if (!known && at[n] >= 0) tracks_.push_back(startTrack(g, static_cast<std::size_t>(at[n])));
       }
-    for (auto& t : tracks_) {
-      const long long k = g.indexOf(t.id);
+    }
+    std::vector<std::int64_t> ids(tracks_.size());
+    for (std::size_t n = 0; n < tracks_.size(); ++n) ids[n] = tracks_[n].id;
+    const std::vector<long long> at = g.indicesOf(ids);
+    for (std::size_t n = 0; n < tracks_.size(); ++n) {
+      Track& t = tracks_[n];
+      const long long k = at[n];
       if (k < 0) continue;  // left the domain
       const auto i = static_cast<std::size_t>(k);
       const double h = dot(g.position(i), n_);

@@ -110,8 +110,8 @@ class SlidingAngle final : public Measurement {
       for (std::size_t k = 0; k < g.size(); ++k) f(k);
       return;
     }
-    for (long long id : spec().particleIds)
-      if (const long long k = g.indexOf(id); k >= 0) f(static_cast<std::size_t>(k));
+    for (const long long k : g.indicesOf(spec().particleIds))
+      if (k >= 0) f(static_cast<std::size_t>(k));
   }
   Vec3 centre(const Grains& g) const {
     Vec3 c;
