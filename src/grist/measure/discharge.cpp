@@ -39,7 +39,7 @@ class Discharge final : public Measurement {
   void afterStep(const Simulation& sim, MeasureFiles& files) override {
     if (!opened_) return;
     const double t = sim.time();
-    if (t + 0.5 * sim.dt() < start_ + static_cast<double>(samples_) * interval_) return;
+    if (t + 0.5 * sim.dt() < start_ + static_cast<double>(time_.size()) * interval_) return;
     record(sim, files);
   }
 
@@ -88,16 +88,15 @@ class Discharge final : public Measurement {
   }
 
   nlohmann::json state() const override {
-    return {{"opened", opened_}, {"start", start_}, {"initial", initial_}, {"samples", samples_},
-            {"time", time_},     {"mass", mass_}};
+    return {{"opened", opened_}, {"start", start_}, {"initial", initial_}, {"time", time_}, {"mass", mass_}};
   }
   void restore(const nlohmann::json& j) override {
     opened_ = j.at("opened").get<bool>();
     start_ = j.at("start").get<double>();
     initial_ = j.at("initial").get<double>();
-    samples_ = j.at("samples").get<long long>();
     time_ = j.at("time").get<std::vector<double>>();
     mass_ = j.at("mass").get<std::vector<double>>();
+    if (time_.size() != mass_.size()) throw nlohmann::json::out_of_range::create(401, "mass", nullptr);
   }
 
  private:
@@ -121,7 +120,6 @@ class Discharge final : public Measurement {
     const double m = initial_ - insideMass(sim);
     time_.push_back(sim.time());
     mass_.push_back(m);
-    ++samples_;
     files.appendRow(spec().name, {"time", "mass_discharged"}, {sim.time(), m});
   }
 
@@ -129,7 +127,6 @@ class Discharge final : public Measurement {
   std::string opensAt_;
   bool opened_ = false;
   double start_ = 0, initial_ = 0;
-  long long samples_ = 0;
   std::vector<double> time_, mass_;
 };
 
