@@ -42,6 +42,8 @@ grist_test(test_tavares verification verification/test_tavares.cpp)
 grist_test(test_ab_t10 unit unit/test_ab_t10.cpp)
 grist_test(test_fragment_sizes verification verification/test_fragment_sizes.cpp)
 grist_test(test_psd unit unit/test_psd.cpp)
+grist_test(test_breakage_replacement verification verification/test_breakage_replacement.cpp)
+set_tests_properties(test_breakage_replacement PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Every example scenario must pass validation (`grist check` exits 0). The
 # list is explicit; example_list_complete fails when examples/ holds a

@@ -23,6 +23,7 @@ add_library(grist_lib STATIC
   breakage/incomplete_beta.cpp
   breakage/fragment_sizes.cpp
   breakage/psd.cpp
+  breakage/breakage_spec.cpp
   analysis/bulk_measures.cpp
   analysis/surface_profile.cpp
   analysis/repose_angle.cpp
@@ -54,6 +55,7 @@ add_library(grist_lib STATIC
   sim/force_kernels_hysteretic.cpp
   sim/wall_narrow_phase.cpp
   sim/inserter.cpp
+  sim/breakage_process.cpp
   sim/output_writer.cpp
   sim/run.cpp
   sim/rigid_motion.cpp

@@ -72,10 +72,11 @@ InsertSpec parseInsert(const YamlReader& r, const Scenario& s) {
   const YamlReader pt = r.child("particles");
   const std::string tname = pt.asString();
   for (std::size_t k = 0; k < s.templates.size(); ++k)
-    if (s.templates[k].name == tname) in.particleTemplate = static_cast<int>(k);
+    if (s.templates[k].name == tname && !s.templates[k].fragment) in.particleTemplate = static_cast<int>(k);
   if (in.particleTemplate < 0) {
     std::vector<std::string> names;
-    for (const auto& t : s.templates) names.push_back(t.name);
+    for (const auto& t : s.templates)
+      if (!t.fragment) names.push_back(t.name);
     const std::string near = closestWord(tname, names);
     pt.fail("the name of a template under 'particles'", fmt::format("'{}'", tname),
             near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
@@ -463,8 +464,27 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
       } else {
         pt.clump = parseMultisphere(t);
       }
+      if (auto b = t.optionalChild("breakage")) pt.breakage = parseBreakage(*b, pt.minEquivalentDiameter());
       t.finish();
       s.templates.push_back(std::move(pt));
+    }
+    // Each breakable template's fragments: spheres from its minimum fragment
+    // size up to its largest body, of its density, breaking as it does. The
+    // time step and cells see them as they see inserted spheres.
+    const std::size_t declared = s.templates.size();
+    for (std::size_t k = 0; k < declared; ++k) {
+      if (!s.templates[k].breakage) continue;
+      ParticleTemplate f;
+      f.name = s.templates[k].name + ".fragments";
+      f.material = s.templates[k].material;
+      f.diameter = SizeDistribution::uniform(s.templates[k].breakage->minimumSize,
+                                             s.templates[k].maxEquivalentDiameter());
+      f.breakage = s.templates[k].breakage;
+      f.fragment = true;
+      f.fragmentDensity = s.templates[k].density(s.materials[static_cast<std::size_t>(f.material)]);
+      s.templates[k].fragmentTemplate = static_cast<int>(s.templates.size());
+      f.fragmentTemplate = s.templates[k].fragmentTemplate;
+      s.templates.push_back(std::move(f));
     }
   }
   std::vector<std::string> wallKeys;  // the walls: key of each wall (a rig's parts share theirs)

@@ -14,6 +14,7 @@ double meanCube(const SizeDistribution& d) { return d.meanVolume() * 6.0 / kPi; 
 }  // namespace
 
 double ParticleTemplate::density(const Material& m) const {
+  if (fragment) return fragmentDensity;
   if (clump && clump->densityFromGrainMass) {
     // seed 004: grain mass divided by the model's volume (at the mean size).
     const double v = clump->shape.properties.volume * meanCube(clump->size) /
@@ -68,6 +69,18 @@ double ParticleTemplate::overlapCorrection() const {
   double sum = 0;
   for (const auto& e : clump->shape.spheres) sum += sphereVolume(e.radius);
   return clump->shape.properties.volume / sum;
+}
+
+double ParticleTemplate::minEquivalentDiameter() const {
+  if (!clump) return diameter.minDiameter();
+  const double f = clump->size.minDiameter() / clump->shape.referenceSize;
+  return std::cbrt(6.0 / kPi * clump->shape.properties.volume) * f;
+}
+
+double ParticleTemplate::maxEquivalentDiameter() const {
+  if (!clump) return diameter.maxDiameter();
+  const double f = clump->size.maxDiameter() / clump->shape.referenceSize;
+  return std::cbrt(6.0 / kPi * clump->shape.properties.volume) * f;
 }
 
 double ParticleTemplate::meanVolume() const {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "grist/breakage/breakage_spec.hpp"
 #include "grist/core/vec3.hpp"
 #include "grist/material/material.hpp"
 #include "grist/particles/size_distribution.hpp"
@@ -27,6 +28,14 @@ struct ParticleTemplate {
   int material = -1;
   SizeDistribution diameter = SizeDistribution::fixed(1e-3);  ///< spheres
   std::optional<ClumpTemplateSpec> clump;                      ///< multi-sphere grains
+  /// `breakage:` (docs/scenario.md): how its particles break; their
+  /// fragments are spheres of template fragmentTemplate.
+  std::optional<BreakageSpec> breakage;
+  int fragmentTemplate = -1;
+  /// A template the scenario made for another's fragments (never inserted):
+  /// spheres of the parent's density, breaking as the parent does.
+  bool fragment = false;
+  double fragmentDensity = 0;
 
   bool isClump() const { return clump.has_value(); }
   /// Diameter for spheres, the shape's size (e.g. grain length) for clumps.
@@ -39,6 +48,9 @@ struct ParticleTemplate {
   double maxElementDiameter() const;
   /// Number mean of the solid volume of one body, m3.
   double meanVolume() const;
+  /// Volume-equivalent diameter (6 V / pi)^(1/3) of the smallest and the largest body, m.
+  double minEquivalentDiameter() const;
+  double maxEquivalentDiameter() const;
   /// Union volume / sum of sphere volumes (1 for a sphere): weights each
   /// sphere's volume so overlaps inside a grain are counted once.
   double overlapCorrection() const;

@@ -30,6 +30,7 @@
 #include "grist/scenario/scenario_digest.hpp"
 #include "grist/io/yaml_reader.hpp"
 #include "grist/measure/measurement_set.hpp"
+#include "grist/sim/breakage_process.hpp"
 #include "grist/sim/checkpoint_fields.hpp"
 #include "grist/sim/inserter.hpp"
 #include "grist/sim/output_writer.hpp"
@@ -103,9 +104,11 @@ std::string Simulation::checkpointBytes() const {
   w.pod<std::int64_t>(rebuilds_);
   w.pod<std::int64_t>(removed_);
   w.pod<std::int64_t>(nextId_);
+  w.pod(removedMass_);
   w.pod(kinetic_);
   ParticleStore::forEachArray(P, [&](const char*, const auto& v, bool) { writeArray(w, v); });
   writeArray(w, positionAtBuild_);
+  if (breakage_) writeArray(w, radiusAtBuild_);
   BodyStore::forEachArray(bodies_, [&](const char*, const auto& v) { writeArray(w, v); });
   writeArray(w, neighbors_.history);
   writeArray(w, wallContacts_.start);
@@ -137,6 +140,8 @@ std::string Simulation::checkpointBytes() const {
     w.pod<std::uint8_t>(0);
   }
   measurements_->save(w);  // what each measurement has taken and recorded
+  w.pod<std::uint8_t>(breakage_ ? 1 : 0);
+  if (breakage_) breakage_->save(w);  // fracture energies, damage, events, relaxing fragments
 
   const std::string& payload = w.bytes();
   BinaryWriter h;
@@ -276,6 +281,8 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   rebuilds_ = r.pod<std::int64_t>();
   removed_ = r.pod<std::int64_t>();
   nextId_ = r.pod<std::int64_t>();
+  removedMass_ = r.pod<double>();
+  if (!(std::isfinite(removedMass_) && removedMass_ >= 0)) r.fail("a removed mass out of range");
   kinetic_ = r.pod<double>();
   // Every array has as many entries as the first (ids); multi-sphere-only
   // ones are empty in a run of spheres.
@@ -283,6 +290,11 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
     return multiSphereOnly && !rigid_ ? 0 : count;
   });
   restoreVec(r, positionAtBuild_, n, "build positions");
+  if (breakage_) {
+    restoreVec(r, radiusAtBuild_, n, "build radii");
+    for (double x : radiusAtBuild_)
+      if (!(x > 0 && std::isfinite(x))) r.fail("a build radius that is not positive");
+  }
   BodyStore& B = bodies_;
   const std::size_t nb = restoreStore<BodyStore>(r, B, [](bool, std::size_t count) { return count; });
   for (std::uint32_t b : P.body)
@@ -302,8 +314,8 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
     if (order[i] != i) r.fail("particles not in the order of their last neighbour build");
     cellOfParticle_[i] = cells[i];
   }
-  buildNeighborList(grid_, cellStart_, cellOfParticle_, positionAtBuild_, P.radius, listSkin_, neighbors_,
-                    rigid_ ? P.body.data() : nullptr);
+  buildNeighborList(grid_, cellStart_, cellOfParticle_, positionAtBuild_, breakage_ ? radiusAtBuild_ : P.radius,
+                    listSkin_, neighbors_, rigid_ ? P.body.data() : nullptr);
   if (rigid_) indexBodyElements();
   restoreVec(r, neighbors_.history, neighbors_.pairs(), "pair histories");
   WallContactList& W = wallContacts_;
@@ -370,6 +382,9 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   resumeOutput_.reset();
   if (r.pod<std::uint8_t>()) resumeOutput_ = std::make_unique<OutputProgress>(OutputProgress::load(r));
   measurements_->load(r);
+  if ((r.pod<std::uint8_t>() != 0) != (breakage_ != nullptr))
+    r.fail("a checkpoint of a different scenario: breakage switched on or off since it was written");
+  if (breakage_) breakage_->load(r);
   if (!r.atEnd()) r.fail("bytes after the end of the state");
   resumedFrom_ = what;
   setupDone_ = true;

@@ -89,35 +89,51 @@ bool Inserter::fits(const BodyGeometry& g, const Vec3& c, const Quat& q) const {
   return true;
 }
 
-void Inserter::commit(const InsertSpec& in, State& st, const BodyGeometry& g, const Vec3& c, const Quat& q,
-                      const Vec3& v, const Vec3& w) {
+std::size_t Inserter::place(int templ, const BodyGeometry& g, const Vec3& c, const Quat& q, const Vec3& v,
+                            const Vec3& w, bool hash) {
   ParticleStore& P = sim_.particles_;
-  const ParticleTemplate& t = sim_.scenario().templates[in.particleTemplate];
+  const ParticleTemplate& t = sim_.scenario().templates[static_cast<std::size_t>(templ)];
   const std::int64_t id = sim_.nextId_++;
   if (sim_.rigid_) {
     BodyStore& B = sim_.bodies_;
-    const auto b = static_cast<std::uint32_t>(B.add(id, in.particleTemplate, g.mass, g.principalInertia, c, q, v, w));
+    const auto b = static_cast<std::uint32_t>(B.add(id, templ, g.mass, g.principalInertia, c, q, v, w));
     // Elements carry the body's mass and smallest principal moment for the
     // contact law (m*, rolling limits).
     const double iMin = std::min({g.principalInertia.x, g.principalInertia.y, g.principalInertia.z});
     const std::size_t first = P.size();
     for (std::size_t k = 0; k < g.radii.size(); ++k) {
       const Vec3 x = c + q.rotate(g.offsets[k]);
-      const std::size_t e = P.addElement(id, in.particleTemplate, t.material, g.radii[k], g.mass, iMin, b,
-                                         g.offsets[k], x);
+      const std::size_t e = P.addElement(id, templ, t.material, g.radii[k], g.mass, iMin, b, g.offsets[k], x);
       sim_.positionAtBuild_.push_back(x);
-      addToHash(static_cast<std::uint32_t>(e));
+      if (hash) addToHash(static_cast<std::uint32_t>(e));
     }
     sim_.placeElements(first);
-  } else {
-    const std::size_t e = P.add(id, in.particleTemplate, t.material, g.radii[0],
-                                t.density(sim_.scenario().materials[t.material]), c, v, w);
-    sim_.positionAtBuild_.push_back(c);
-    addToHash(static_cast<std::uint32_t>(e));
+    return first;
   }
+  const std::size_t e =
+      P.add(id, templ, t.material, g.radii[0], t.density(sim_.scenario().materials[t.material]), c, v, w);
+  sim_.positionAtBuild_.push_back(c);
+  if (hash) addToHash(static_cast<std::uint32_t>(e));
+  return e;
+}
+
+void Inserter::commit(const InsertSpec& in, State& st, const BodyGeometry& g, const Vec3& c, const Quat& q,
+                      const Vec3& v, const Vec3& w) {
+  place(in.particleTemplate, g, c, q, v, w, true);
   ++st.done;
   st.massDone += g.mass;
   ++total_;
+}
+
+std::size_t Inserter::addSphere(int templ, double diameter, const Vec3& c, const Vec3& v, const Vec3& w) {
+  const ParticleTemplate& t = sim_.scenario().templates[static_cast<std::size_t>(templ)];
+  return place(templ, t.bodyAt(diameter, sim_.scenario().materials[t.material]), c, Quat{}, v, w, false);
+}
+
+double Inserter::insertedMass() const {
+  double m = 0;
+  for (const auto& s : states_) m += s.massDone;
+  return m;
 }
 
 bool Inserter::tryPlace(const InsertSpec& in, State& st, double size) {

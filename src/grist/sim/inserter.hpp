@@ -22,6 +22,11 @@ class Inserter {
   /// Insert everything due by time t. Returns true if particles were added.
   bool insertDue(double t);
   long long inserted() const { return total_; }
+  /// Mass of everything inserted so far, kg (the mass balance's input).
+  double insertedMass() const;
+  /// Add one sphere of template `templ` (a fragment, sim/breakage_process.cpp):
+  /// a one-sphere body in a multi-sphere run. Returns its particle index.
+  std::size_t addSphere(int templ, double diameter, const Vec3& c, const Vec3& v, const Vec3& w);
   /// Rate insertions: particles that could not be placed yet.
   long long pending() const;
 
@@ -51,6 +56,8 @@ class Inserter {
   bool tryPlace(const InsertSpec& in, State& st, double size);
   Quat orientationFor(const InsertSpec& in, State& st);
   bool fits(const BodyGeometry& g, const Vec3& c, const Quat& q) const;
+  std::size_t place(int templ, const BodyGeometry& g, const Vec3& c, const Quat& q, const Vec3& v, const Vec3& w,
+                    bool hash);
   void commit(const InsertSpec& in, State& st, const BodyGeometry& g, const Vec3& c, const Quat& q,
               const Vec3& v, const Vec3& w);
   std::uint64_t key(int x, int y, int z) const;

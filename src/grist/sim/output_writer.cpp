@@ -140,7 +140,7 @@ bool OutputWriter::isGristOutput(const std::string& folder, const std::string& n
   };
   if (folder.empty())
     for (const char* n : {"results.json", "run.json", "energy.csv", "contacts.csv", "walls.csv", "particles.csv",
-                          "particles.pvd", "bodies.pvd", "walls.pvd"})
+                          "particles.pvd", "bodies.pvd", "walls.pvd", "breakage_events.csv"})
       if (name == n) return true;
   if (folder == "vtk")
     return name == "walls.vtp" || startsEnds("particles_", ".vtp") || startsEnds("bodies_", ".vtp") ||

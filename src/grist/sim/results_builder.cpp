@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "grist/measure/measurement_set.hpp"
+#include "grist/sim/breakage_process.hpp"
 #include "grist/sim/simulation.hpp"
 
 namespace grist {
@@ -34,6 +35,7 @@ nlohmann::json buildResults(Simulation& sim, const RunSegment& segment) {
     results["energy"]["rotational_by_principal_axis"] = {e.rotationalByAxis.x, e.rotationalByAxis.y,
                                                          e.rotationalByAxis.z};
   results["measurements"] = sim.measurements()->results();
+  if (sim.breakage()) results["breakage"] = sim.breakage()->results();
   nlohmann::json wallsJson = nlohmann::json::object();
   for (std::size_t w = 0; w < s.walls.size(); ++w) {
     const WallState& ws = sim.wallState(static_cast<int>(w));

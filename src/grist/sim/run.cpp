@@ -6,6 +6,7 @@
 
 #include "grist/io/atomic_file.hpp"
 #include "grist/measure/measurement_set.hpp"
+#include "grist/sim/breakage_process.hpp"
 #include "grist/sim/output_scheduler.hpp"
 #include "grist/sim/output_writer.hpp"
 #include "grist/sim/results_builder.hpp"
@@ -40,6 +41,7 @@ std::string Simulation::run() {
   measurements_->attach(nullptr);
   if (output_) {
     output_->flush(true);
+    if (breakage_) writeFileAtomic(std::filesystem::path(dir) / "breakage_events.csv", breakage_->eventsCsv());
     writeFileAtomic(std::filesystem::path(dir) / "results.json", results.dump(2) + "\n");
     output_->releaseLock();
   }

@@ -13,6 +13,7 @@
 #include "grist/integrate/timestep.hpp"
 #include "grist/integrate/velocity_verlet.hpp"
 #include "grist/measure/measurement_set.hpp"
+#include "grist/sim/breakage_process.hpp"
 #include "grist/sim/inserter.hpp"
 #include "grist/sim/output_writer.hpp"
 
@@ -239,6 +240,10 @@ void Simulation::prepare() {
 
   inserter_ = std::make_unique<Inserter>(*this);
   measurements_ = std::make_unique<MeasurementSet>(*this);
+  breakage_.reset();
+  brokenIds_.clear();
+  removedMass_ = 0;
+  if (BreakageProcess::wanted(scenario_)) breakage_ = std::make_unique<BreakageProcess>(*this);
 }
 
 void Simulation::rebuild() {
@@ -249,6 +254,9 @@ void Simulation::rebuild() {
   std::vector<std::uint32_t>& kept = sc.kept;
   kept.clear();
   kept.reserve(n);
+  auto broken = [&](std::int64_t id) {
+    return !brokenIds_.empty() && std::binary_search(brokenIds_.begin(), brokenIds_.end(), id);
+  };
   auto outside = [&](const Vec3& x) {
     return x.x < domainLo_.x || x.y < domainLo_.y || x.z < domainLo_.z || x.x > domainHi_.x ||
            x.y > domainHi_.y || x.z > domainHi_.z;
@@ -260,6 +268,9 @@ void Simulation::rebuild() {
       if (outside(bodies_.position[b])) {
         keepBody[b] = 0;
         ++removed_;
+        removedMass_ += bodies_.mass[b];
+      } else if (broken(bodies_.id[b])) {
+        keepBody[b] = 0;  // replaced by its fragments (sim/breakage_process.cpp)
       }
     const std::vector<std::uint32_t> bodyMap = bodies_.compact(keepBody);
     for (std::uint32_t i = 0; i < n; ++i)
@@ -269,8 +280,12 @@ void Simulation::rebuild() {
       }
   } else {
     for (std::uint32_t i = 0; i < n; ++i)
-      if (outside(P.position[i])) ++removed_;
-      else kept.push_back(i);
+      if (outside(P.position[i])) {
+        ++removed_;
+        removedMass_ += P.mass[i];
+      } else if (!broken(P.id[i])) {
+        kept.push_back(i);
+      }
   }
   std::vector<std::uint32_t>& cells = sc.cells;
   cells.resize(kept.size());
@@ -301,6 +316,8 @@ void Simulation::rebuild() {
   buildWallCandidates(&oldToNew);
 
   positionAtBuild_ = P.position;
+  if (breakage_) radiusAtBuild_ = P.radius;
+  brokenIds_.clear();
   pairContactsOf_.assign(m, 0);
   wallContactsOf_.assign(m, 0);
   needRebuild_ = false;
@@ -424,6 +441,7 @@ void Simulation::computeForces() {
 
 void Simulation::step() {
   if (!setupDone_) setup();
+  if (breakage_) breakage_->beforeStep();
   if (rigid_) firstHalfRigid();
   else firstHalf();
   if (movingWalls_) {
@@ -452,6 +470,7 @@ void Simulation::step() {
   if (movingWalls_) driveWallsSecondHalf();
   time_ += dt_;
   ++steps_;
+  if (breakage_) breakage_->afterStep();
 }
 
 std::size_t Simulation::particleContacts() const {

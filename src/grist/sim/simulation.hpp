@@ -28,9 +28,10 @@ struct ScenarioDigest;
 /// scenario hash 8, payload length 8, payload checksum 8 bytes.
 inline constexpr std::size_t kCheckpointHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
 /// The checkpoint format this grist writes and reads (docs/checkpoint.md).
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 
+class BreakageProcess;
 class Inserter;
 class MeasurementSet;
 class OutputWriter;
@@ -180,6 +181,10 @@ class Simulation {
   /// Start of stage k (called by the stage runner): motions tied to it begin.
   void beginStage(const std::string& name);
   long long removedParticles() const { return removed_; }
+  /// Mass of the particles that left the domain, kg.
+  double removedMass() const { return removedMass_; }
+  /// Breakage by replacement (sim/breakage_process.hpp), or nullptr when no template breaks.
+  const BreakageProcess* breakage() const { return breakage_.get(); }
   /// Index of the particle with this id, or -1.
   long long indexOf(std::int64_t id) const;
   const Vec3& domainMin() const { return domainLo_; }
@@ -236,6 +241,7 @@ class Simulation {
 
  private:
   friend class Inserter;
+  friend class BreakageProcess;
   friend struct ForceLoops;
   friend class StageRunner;
   friend class OutputScheduler;
@@ -285,6 +291,9 @@ class Simulation {
   NeighborList neighbors_;
   WallContactList wallContacts_;
   std::vector<Vec3> positionAtBuild_;
+  /// Radii at the last neighbour build, kept only where fragments grow
+  /// (breakage): a restore must rebuild the list the run had.
+  std::vector<double> radiusAtBuild_;
   std::vector<std::uint32_t> pairContactsOf_, wallContactsOf_;
   // rebuild()'s work arrays, kept between rebuilds so they are not
   // allocated and page-faulted in again every few tens of steps (a fifth of
@@ -295,6 +304,8 @@ class Simulation {
   } rebuildScratch_;
   std::unique_ptr<Inserter> inserter_;
   std::unique_ptr<MeasurementSet> measurements_;  ///< the scenario's `measure:` entries (measure/)
+  std::unique_ptr<BreakageProcess> breakage_;     ///< templates with `breakage:`, else null
+  std::vector<std::int64_t> brokenIds_;           ///< broken parents the next rebuild drops (sorted)
   ForceKernel forceKernel_ = nullptr;
 
   Vec3 domainLo_, domainHi_;
@@ -308,6 +319,7 @@ class Simulation {
   long long steps_ = 0;
   long long rebuilds_ = 0;
   long long removed_ = 0;
+  double removedMass_ = 0;
   bool needRebuild_ = true;
   std::int64_t nextId_ = 0;
   long long blowUpIndex_ = -1;
