@@ -44,6 +44,8 @@ grist_test(test_fragment_sizes verification verification/test_fragment_sizes.cpp
 grist_test(test_psd unit unit/test_psd.cpp)
 grist_test(test_breakage_replacement verification verification/test_breakage_replacement.cpp)
 set_tests_properties(test_breakage_replacement PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
+grist_test(test_example_corn_drop_weight verification verification/test_example_corn_drop_weight.cpp)
+target_compile_definitions(test_example_corn_drop_weight PRIVATE GRIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Every example scenario must pass validation (`grist check` exits 0). The
 # list is explicit; example_list_complete fails when examples/ holds a
@@ -52,7 +54,7 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
-                   rice_compression rice_lifted_cylinder rice_wedge_hopper)
+                   rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
