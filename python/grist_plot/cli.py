@@ -12,7 +12,7 @@ USAGE = "usage: python3 -m grist_plot OUTDIR   (writes OUTDIR/plots/*.png)"
 
 
 def _plotters():
-    from . import contact_forces, discharge, drum, force_displacement, heap, restitution, scalar, sliding
+    from . import contact_forces, discharge, drum, force_displacement, heap, product_size, restitution, scalar, sliding
 
     return {
         "repose_angle": heap.plot,
@@ -22,6 +22,7 @@ def _plotters():
         "restitution": restitution.plot,
         "sliding_angle": sliding.plot,
         "contact_forces": contact_forces.plot,
+        "product_size": product_size.plot,
         "packing_fraction": scalar.plot,
         "bulk_density": scalar.plot,
         "bed_height": scalar.plot,

@@ -78,6 +78,7 @@ add_library(grist_lib STATIC
   measure/repose_angle.cpp
   measure/dynamic_repose_angle.cpp
   measure/contact_forces.cpp
+  measure/product_size.cpp
   sim/contact_records.cpp
   sim/repeat_summary.cpp
 )

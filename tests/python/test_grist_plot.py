@@ -92,6 +92,9 @@ def full_folder(d):
                    "max": 0.06, "strong_fraction": 0.38,
                    "histogram": {"edges": [0, 0.5, 1, 1.5, 2, 3, 6], "counts": [150, 140, 100, 60, 40, 10]},
                    "orientation": {"edges_deg": [0, 30, 60, 90], "strong": [90, 60, 40], "all": [200, 180, 120]}}
+    m["product"] = {"type": "product_size", "value": 1.8e-3, "unit": "m", "sieves": [2e-4, 5e-4, 1e-3, 2e-3],
+                    "passing": [0.04, 0.09, 0.18, 0.6], "measured_passing": [0.05, 0.1, 0.2, 0.55],
+                    "psd_mean_error": 0.12, "dust_size": 2e-4, "feed_size": 1.91e-3}
     m["bed"] = {"type": "bed_height", "value": 0.012, "unit": "m", "slice": 5e-4, "bottom": 0.0,
                 "solid_volume": 1e-6, "reference": {"value": 0.0125, "uncertainty": 0.0005}}
     write_json(os.path.join(d, "results.json"), {"scenario": "synthetic.yaml", "name": "synthetic",

@@ -38,6 +38,9 @@ class ForceDisplacement final : public Measurement {
     else if (norm(ws.velocity.linear) > 0) u_ = ws.velocity.linear / norm(ws.velocity.linear);
     const double travel = sim.wallTravel(wall_);
     const double f = -dot(ws.force, u_);
+    // The grains' mass as the press first finds them: a grain that breaks
+    // (breakage:) is gone by the end, its energy per mass still its own.
+    if (!(mass_ > 0)) mass_ = mass(sim);
     if (started_) work_ += 0.5 * (f + lastForce_) * (travel - lastTravel_);
     started_ = true;
     lastForce_ = f;
@@ -92,7 +95,7 @@ class ForceDisplacement final : public Measurement {
       energy = w.back() - w0;
     }
     r["energy"] = energy;
-    const double m = mass(sim);
+    const double m = mass_ > 0 ? mass_ : mass(sim);
     if (m > 0) r["energy_per_mass"] = energy / m;
     r["mass"] = m;
     if (files.enabled()) {
@@ -106,7 +109,7 @@ class ForceDisplacement final : public Measurement {
 
   nlohmann::json state() const override {
     return {{"u", {u_.x, u_.y, u_.z}}, {"started", started_}, {"work", work_}, {"last_force", lastForce_},
-            {"last_travel", lastTravel_}, {"peak", peak_}, {"d", d_}, {"f", f_}, {"w", w_}};
+            {"last_travel", lastTravel_}, {"peak", peak_}, {"d", d_}, {"f", f_}, {"w", w_}, {"mass", mass_}};
   }
   void restore(const nlohmann::json& j) override {
     const auto u = j.at("u").get<std::vector<double>>();
@@ -117,6 +120,7 @@ class ForceDisplacement final : public Measurement {
     lastForce_ = j.at("last_force").get<double>();
     lastTravel_ = j.at("last_travel").get<double>();
     peak_ = j.at("peak").get<double>();
+    mass_ = j.at("mass").get<double>();
     d_ = j.at("d").get<std::vector<double>>();
     f_ = j.at("f").get<std::vector<double>>();
     w_ = j.at("w").get<std::vector<double>>();
@@ -144,7 +148,7 @@ class ForceDisplacement final : public Measurement {
   double resolution_ = 0;
   Vec3 u_{0, 0, -1};
   bool started_ = false;
-  double work_ = 0, lastForce_ = 0, lastTravel_ = 0, peak_ = 0;
+  double work_ = 0, lastForce_ = 0, lastTravel_ = 0, peak_ = 0, mass_ = 0;
   std::vector<double> d_, f_, w_;
 };
 

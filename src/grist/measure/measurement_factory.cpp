@@ -18,6 +18,7 @@ std::unique_ptr<Measurement> makeMeasurement(const MeasureSpec& spec, const Simu
       {"sliding_angle", makeSlidingAngle},
       {"force_displacement", makeForceDisplacement},
       {"contact_forces", makeContactForces},
+      {"product_size", makeProductSize},
   };
   const auto it = factories.find(spec.type);
   // parseMeasure accepts only measurementTypes(); each has a factory.

@@ -16,5 +16,6 @@ std::unique_ptr<Measurement> makeRestitution(const MeasureSpec&, const Simulatio
 std::unique_ptr<Measurement> makeSlidingAngle(const MeasureSpec&, const Simulation&);
 std::unique_ptr<Measurement> makeForceDisplacement(const MeasureSpec&, const Simulation&);
 std::unique_ptr<Measurement> makeContactForces(const MeasureSpec&, const Simulation&);
+std::unique_ptr<Measurement> makeProductSize(const MeasureSpec&, const Simulation&);
 
 }  // namespace grist

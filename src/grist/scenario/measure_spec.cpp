@@ -142,6 +142,31 @@ MeasureSpec parseMeasure(const YamlReader& r) {
       r.failKey("drop_fraction", "a fraction between 0 and 1", fmt::format("{}", m.dropFraction));
     m.contactForce = r.positive("contact_force", 0.0);
   }
+  if (t == "product_size") {
+    const YamlReader sv = r.child("sieves");
+    m.sieves = sv.asNumbers();
+    if (m.sieves.empty()) sv.fail("a list of sieve openings in m", "an empty list");
+    for (std::size_t k = 0; k < m.sieves.size(); ++k)
+      if (!(m.sieves[k] > 0) || (k > 0 && !(m.sieves[k] > m.sieves[k - 1])))
+        sv.fail("sieve openings > 0 in m, ascending", YamlReader::describe(sv.node()));
+    m.dustSize = r.positive("dust_size", 0.0);
+    m.feedSize = r.positive("feed_size", 0.0);
+    if (auto mp = r.optionalChild("measured_passing")) {
+      m.measuredPassing = mp->asNumbers();
+      if (m.measuredPassing.size() != m.sieves.size())
+        r.failKey("measured_passing", fmt::format("one passing fraction per sieve ({})", m.sieves.size()),
+                  fmt::format("{}", m.measuredPassing.size()));
+      for (double x : m.measuredPassing)
+        if (!(x > 0 && x <= 1))
+          r.failKey("measured_passing", "fractions in (0, 1] (0.25 is 25 %; eq. 13 divides by them)",
+                    YamlReader::describe(mp->node()));
+    }
+    if (auto w = r.optionalChild("walls")) {
+      m.whereWalls = r.locationOf("walls");
+      for (const auto& it : w->items()) m.energyWalls.push_back(it.asString());
+      if (m.energyWalls.empty()) r.failKey("walls", "a list of wall names", "an empty list");
+    }
+  }
   if (t == "contact_forces") {
     const long long b = r.integer("bins", 20);
     if (b < 2 || b > 1000) r.failKey("bins", "a whole number from 2 to 1000", fmt::format("{}", b));
@@ -185,6 +210,11 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
     const Wall& w = wallNamed(m.wall, m.whereWall, "the tilting plate");
     if (!w.isMoving()) throw Error(m.whereWall, "a wall that tilts (with a motion)", fmt::format("'{}', which does not move", w.name));
   }
+  for (const auto& name : m.energyWalls) (void)wallNamed(name, m.whereWalls, "a machine wall");
+  if (m.type == "product_size" && std::none_of(s.templates.begin(), s.templates.end(),
+                                                [](const auto& t) { return t.breakage.has_value(); }))
+    throw Error(m.where, "a scenario where something can break (a particle template with breakage:)",
+                "no template with breakage");
   if (m.type == "force_displacement") {
     const Wall& w = wallNamed(m.wall, m.whereWall, "the piston");
     if (!w.isMoving()) throw Error(m.whereWall, "a wall that moves (a motion or a driven piston)", fmt::format("'{}', which does not move", w.name));

@@ -20,7 +20,8 @@ struct Scenario;
 inline const std::vector<std::string>& measurementTypes() {
   static const std::vector<std::string> t = {
       "packing_fraction", "bulk_density", "bed_height",         "repose_angle",  "dynamic_repose_angle",
-      "discharge",        "restitution",  "sliding_angle",      "force_displacement", "contact_forces"};
+      "discharge",        "restitution",  "sliding_angle",      "force_displacement", "contact_forces",
+      "product_size"};
   return t;
 }
 
@@ -64,6 +65,14 @@ struct MeasureSpec {
   double contactForce = 0;             ///< force_displacement: N where contact begins (0 = 1e-3 of the final peak)
   int bins = 20;                       ///< contact_forces: histogram bins
   bool vtk = true;                     ///< contact_forces: write the force-line VTK file
+
+  // product_size (grinding outputs)
+  std::vector<double> sieves;          ///< m, ascending
+  double dustSize = 0;                 ///< m: the dust fraction is the mass below it (0 = the smallest sieve)
+  double feedSize = 0;                 ///< m: the feed's size, for t10 and the grinding degree (0 = not given)
+  std::vector<double> measuredPassing; ///< lab passing fractions at the sieves, for seed 001 eq. (13)
+  std::vector<std::string> energyWalls;///< walls whose work is the machine's energy (kWh/t)
+  SourceLocation whereWalls;
 
   SourceLocation where;          ///< the entry
   SourceLocation whereAt, whereWall, whereWindow, whereStage, whereParticles;

@@ -42,6 +42,8 @@ class BreakageProcess {
   /// The breakage events as CSV (one row per broken particle).
   std::string eventsCsv() const;
   std::size_t events() const { return events_.size(); }
+  struct Event;
+  const std::vector<Event>& eventLog() const { return events_; }
   /// Mass and momentum of the fines removed so far (kg, kg m/s).
   double finesMass() const { return finesMass_; }
   const Vec3& finesMomentum() const { return finesMomentum_; }
