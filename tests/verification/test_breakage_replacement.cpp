@@ -26,6 +26,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -130,6 +131,7 @@ TEST(BreakageReplacement, TavaresFractionBrokenIsP0AtThreeEnergies) {
     const double v = std::sqrt(2 * e / plateShare());
     const double fraction = brokenFraction(v, n);
     const double se = std::sqrt(target * (1 - target) / n);
+    std::printf("P0 %.1f: broken %.4f (standard error %.4f)\n", target, fraction, se);
     EXPECT_NEAR(fraction, target, 3 * se) << "P0 = " << target << ", e = " << e << " J/kg, v = " << v << " m/s";
   }
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <nlohmann/json.hpp>
 
@@ -42,6 +43,8 @@ TEST(ExampleCornDropWeight, FractionBrokenPerGroupFollowsTavaresP0) {
     const double count = g["particles"].get<double>();
     ASSERT_EQ(count, static_cast<double>(in.count));
     const double se = std::sqrt(expected * (1 - expected) / count);
+    std::printf("%-10s e %7.1f J/kg: broken %.3f, P0 %.3f (standard error %.3f)\n", t.name.c_str(), e,
+                g["fraction_broken"].get<double>(), expected, se);
     EXPECT_NEAR(g["fraction_broken"].get<double>(), expected, 3 * se) << t.name << " at " << e << " J/kg";
     ++groups;
   }
