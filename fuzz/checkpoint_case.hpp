@@ -58,11 +58,33 @@ stages:
   - {name: s, duration: 0.05}
 )";
 
-inline const char* const kTexts[2] = {kSpheres, kClumps};
+// Bonded-sphere grains (sim/bond_store.hpp) dropped on a floor hard enough
+// to break bonds: the reader's bond list, flags and pending rebuild.
+inline const char* const kBonded = R"(simulation: {name: fb, seed: 9, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
+materials:
+  g: {density: 1300, youngs_modulus: 1.0e7, poisson_ratio: 0.5}
+interactions:
+  - {between: [g, g], restitution: 0.4, static_friction: 0.3}
+particles:
+  k: {material: g, shape: multisphere,
+      spheres: [[0, 0, 0, 5.0e-4], [1.0e-3, 0, 0, 5.0e-4], [0, 1.0e-3, 0, 5.0e-4], [1.0e-3, 1.0e-3, 0, 5.0e-4]],
+      bonds: {normal_stiffness: 1.0e13, shear_stiffness: 5.0e12, tensile_strength: 3.0e5, shear_strength: 3.0e5}}
+walls:
+  floor: {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: g}
+insert:
+  - {particles: k, at: [[0, 0, 6.0e-4], [0, 0, 3.0e-3]], velocities: [[0, 0, -3], [0, 0, -3]]}
+stages:
+  - {name: s, duration: 0.05}
+output: {interval: 0.001, series: [bonds]}
+)";
+
+inline constexpr int kScenarios = 3;
+inline const char* const kTexts[kScenarios] = {kSpheres, kClumps, kBonded};
 
 inline const grist::Scenario& scenario(int k) {
-  static const grist::Scenario s[2] = {grist::parseScenario(kTexts[0], "fuzz_spheres.yaml"),
-                                       grist::parseScenario(kTexts[1], "fuzz_clumps.yaml")};
+  static const grist::Scenario s[kScenarios] = {grist::parseScenario(kTexts[0], "fuzz_spheres.yaml"),
+                                                grist::parseScenario(kTexts[1], "fuzz_clumps.yaml"),
+                                                grist::parseScenario(kTexts[2], "fuzz_bonded.yaml")};
   return s[k];
 }
 
@@ -88,12 +110,12 @@ inline grist::RunOptions quiet() {
   return o;
 }
 
-/// Input: byte 0 picks the scenario, the rest is the payload. Restores it
+/// Input: byte 0 picks the scenario (modulo 3), the rest is the payload. Restores it
 /// (throws grist::Error if refused) and runs three steps (a blow-up's
 /// grist::RunError is caught: wild but finite velocities are not corruption).
 inline void restoreAndRun(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return;
-  const int k = data[0] & 1;
+  const int k = data[0] % kScenarios;
   const std::string payload(reinterpret_cast<const char*>(data) + 1, size - 1);
   grist::Simulation sim(scenario(k), quiet());
   sim.restoreCheckpointBytes(withHeader(scenario(k), payload), "fuzz.grist");

@@ -3,16 +3,17 @@
 // right magic, version, scenario hash, length and checksum, so the fuzzer
 // reaches the payload parser past the checksum, which catches any random
 // damage (a crafted or buggy writer's file is what this covers). The first
-// byte picks one of two scenarios: spheres against every kind of wall (a
-// mesh, moving, driven, conveyor) with rate insertion and output series; or
-// multi-sphere grains with a force-driven wall.
+// byte picks one of three scenarios: spheres against every kind of wall (a
+// mesh, moving, driven, conveyor) with rate insertion and output series;
+// multi-sphere grains with a force-driven wall; or bonded-sphere grains
+// whose bonds break on a floor.
 //
 // Any input must either restore a state that then runs three steps (or stops
 // them with the blow-up check's grist::RunError), or throw grist::Error
 // naming the checkpoint. Anything else (a crash, a sanitizer report, a hang,
 // unbounded memory, another exception type) is a finding.
 //
-// GRIST_FUZZ_WRITE_SEEDS=DIR: write valid payloads (both scenarios, after
+// GRIST_FUZZ_WRITE_SEEDS=DIR: write valid payloads (every scenario, after
 // 0, 7 and 40 steps) to DIR and exit, to seed the corpus.
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +26,7 @@ namespace {
 void writeSeeds(const std::string& dir) {
   using namespace grist::fuzz;
   int file = 0;
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < kScenarios; ++k)
     for (int steps : {0, 7, 40}) {
       grist::Simulation sim(scenario(k), quiet());
       sim.setup();

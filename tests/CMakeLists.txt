@@ -159,3 +159,6 @@ grist_test(test_discharge unit unit/test_discharge.cpp)
 grist_test(test_measure_errors unit unit/test_measure_errors.cpp)
 grist_test(test_measure_restart verification verification/test_measure_restart.cpp)
 grist_test(test_measure_null_reasons verification verification/test_measure_null_reasons.cpp)
+# Bonded-sphere grains (seed 002; issue 12 verification item 3).
+grist_test(test_bonds verification verification/test_bonds.cpp)
+grist_test(test_parallel_bond unit unit/test_parallel_bond.cpp)

@@ -17,6 +17,7 @@ add_library(grist_lib STATIC
   neighbor/neighbor_list.cpp
   contact/model_registry.cpp
   contact/restitution_map.cpp
+  contact/parallel_bond.cpp
   integrate/timestep.cpp
   breakage/tavares.cpp
   breakage/ab_t10.cpp
@@ -33,8 +34,10 @@ add_library(grist_lib STATIC
   shape/clump_shape.cpp
   shape/stl_packing.cpp
   shape/shape_spec.cpp
+  shape/bond_layout.cpp
   io/yaml_reader.cpp
   scenario/scenario.cpp
+  scenario/bond_spec.cpp
   scenario/contact_model_spec.cpp
   scenario/measure_spec.cpp
   scenario/plausibility.cpp
@@ -54,6 +57,7 @@ add_library(grist_lib STATIC
   sim/force_kernels_hysteretic.cpp
   sim/wall_narrow_phase.cpp
   sim/inserter.cpp
+  sim/bond_store.cpp
   sim/output_writer.cpp
   sim/run.cpp
   sim/rigid_motion.cpp

@@ -120,10 +120,11 @@ TEST(ScenarioErrors, RestitutionOutsideUnitInterval) {
 }
 
 TEST(ScenarioErrors, PoissonRatioOutsideRange) {
-  for (const std::string bad : {"0.5", "-1"}) {
+  // 0.5 is accepted (seed 002 Table 1, wheat): tests/unit/test_parallel_bond.cpp.
+  for (const std::string bad : {"0.51", "-1"}) {
     const std::string t = mutate("2.0e11, poisson_ratio: 0.3}", "2.0e11,\n          poisson_ratio: " + bad + "}");
     expectError(t, lineOf(t, "poisson_ratio: " + bad), "materials.steel.poisson_ratio",
-                {"(-1, 0.5)", "found " + bad});
+                {"(-1, 0.5]", "found " + bad});
   }
 }
 

@@ -41,6 +41,29 @@ void forEachForwardCell(const CellGrid& g, std::uint32_t c, Visit&& visit) {
       }
     }
 }
+
+// Reverse index (in increasing pair order for each j) and the per-pair
+// arrays, for the partners in `list`.
+void finishList(NeighborList& list, std::uint32_t n) {
+  const std::size_t np = list.partner.size();
+  // Reverse index, in increasing pair order for each j.
+  list.reverseStart.assign(n + 1, 0);
+  for (std::uint32_t j : list.partner) ++list.reverseStart[j + 1];
+  for (std::uint32_t i = 0; i < n; ++i) list.reverseStart[i + 1] += list.reverseStart[i];
+  list.reversePair.resize(np);
+  std::vector<std::uint32_t>& fill = list.scratch.fill;
+  fill.assign(list.reverseStart.begin(), list.reverseStart.end() - 1);
+  list.reverseSlot.resize(np);
+  for (std::uint32_t p = 0; p < np; ++p) {
+    const std::uint32_t k = fill[list.partner[p]]++;
+    list.reversePair[k] = p;
+    list.reverseSlot[p] = k;
+  }
+
+  list.history.assign(np, ContactHistory{});
+  list.firstSum.resize(n);
+  list.onSecond.resize(np);
+}
 }  // namespace
 
 void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& cellStart,
@@ -93,24 +116,31 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   reserveWithRoom(list.onSecond, np);
   // chunks holds exactly this build's threads (resized in the region).
   for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
-  // Reverse index, in increasing pair order for each j.
-  list.reverseStart.assign(n + 1, 0);
-  for (std::uint32_t j : list.partner) ++list.reverseStart[j + 1];
-  for (std::uint32_t i = 0; i < n; ++i) list.reverseStart[i + 1] += list.reverseStart[i];
-  list.reversePair.resize(np);
-  std::vector<std::uint32_t>& fill = list.scratch.fill;
-  fill.assign(list.reverseStart.begin(), list.reverseStart.end() - 1);
-  list.reverseSlot.resize(np);
-  for (std::uint32_t p = 0; p < np; ++p) {
-    const std::uint32_t k = fill[list.partner[p]]++;
-    list.reversePair[k] = p;
-    list.reverseSlot[p] = k;
-  }
-
-  list.history.assign(np, ContactHistory{});
-  list.firstSum.resize(n);
-  list.onSecond.resize(np);
+  finishList(list, n);
 }
+
+void dropPairs(NeighborList& list, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs) {
+  if (pairs.empty()) return;
+  const std::uint32_t n = static_cast<std::uint32_t>(list.start.size() - 1);
+  std::vector<std::uint8_t> drop(list.partner.size(), 0);
+  for (const auto& [i, j] : pairs) {
+    // Partners of i are sorted by j.
+    const auto b = list.partner.begin() + list.start[i], e = list.partner.begin() + list.start[i + 1];
+    const auto it = std::lower_bound(b, e, j);
+    if (it != e && *it == j) drop[static_cast<std::size_t>(it - list.partner.begin())] = 1;
+  }
+  std::uint32_t out = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t b = list.start[i], e = list.start[i + 1];
+    list.start[i] = out;
+    for (std::uint32_t p = b; p < e; ++p)
+      if (!drop[p]) list.partner[out++] = list.partner[p];
+  }
+  list.start[n] = out;
+  list.partner.resize(out);
+  finishList(list, n);
+}
+
 
 void collectHistory(const NeighborList& list, std::vector<HistoryRecord>& out) {
   out.clear();

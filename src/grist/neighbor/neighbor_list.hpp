@@ -6,6 +6,7 @@
 // order (results do not depend on the thread count).
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "grist/contact/contact_history.hpp"
@@ -55,6 +56,11 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
                        const std::vector<std::uint32_t>& cellOfParticle, const std::vector<Vec3>& pos,
                        const std::vector<double>& radius, double skin, NeighborList& list,
                        const std::uint32_t* body = nullptr);
+
+/// Remove the pairs (i < j, current indices) from a freshly built list
+/// (before its histories are restored): bonded spheres, held by their bond
+/// instead of the contact law. Pairs not in the list are ignored.
+void dropPairs(NeighborList& list, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs);
 
 /// Non-empty histories of `list`, keyed by the current indices, into `out`
 /// (cleared first; its capacity is reused).

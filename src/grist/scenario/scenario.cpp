@@ -1,4 +1,5 @@
 #include "grist/scenario/scenario.hpp"
+#include "grist/scenario/bond_spec.hpp"
 #include "grist/scenario/contact_model_spec.hpp"
 #include "grist/scenario/measure_spec.hpp"
 
@@ -40,8 +41,10 @@ Material parseMaterial(const YamlReader& r, const std::string& name) {
   const std::string which = r.exactlyOne({"youngs_modulus", "shear_modulus"});
   const YamlReader nu = r.child("poisson_ratio");
   m.poissonRatio = nu.asNumber();
-  if (!(m.poissonRatio > -1 && m.poissonRatio < 0.5))
-    nu.fail("a Poisson's ratio in (-1, 0.5)", fmt::format("{}", m.poissonRatio));
+  // 0.5 (incompressible) is accepted: seed 002 Table 1 gives wheat 0.5, and
+  // no conversion grist makes divides by 1 - 2 nu (docs/physics.md).
+  if (!(m.poissonRatio > -1 && m.poissonRatio <= 0.5))
+    nu.fail("a Poisson's ratio in (-1, 0.5]", fmt::format("{}", m.poissonRatio));
   if (which == "youngs_modulus") {
     m.youngsModulus = r.positive("youngs_modulus");
     m.shearModulus = m.youngsModulus / (2 * (1 + m.poissonRatio));
@@ -246,10 +249,10 @@ OutputSpec parseOutput(const YamlReader& r, const std::string& name) {
   if (auto s = r.optionalChild("series")) {
     for (const auto& it : s->items()) {
       const std::string v = it.asString();
-      const std::vector<std::string> known = {"energy", "contacts", "walls", "particles"};
+      const std::vector<std::string> known = {"energy", "contacts", "walls", "particles", "bonds"};
       if (std::find(known.begin(), known.end(), v) == known.end()) {
         const std::string near = closestWord(v, known);
-        it.fail("one of: energy, contacts, walls, particles", fmt::format("'{}'", v),
+        it.fail("one of: energy, contacts, walls, particles, bonds", fmt::format("'{}'", v),
                 near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
       }
       o.series.push_back(v);
@@ -463,10 +466,20 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
       } else {
         pt.clump = parseMultisphere(t);
       }
+      parseBonds(t, pt);
       t.finish();
       s.templates.push_back(std::move(pt));
     }
   }
+  // Bonded grains run as free spheres, rigid multi-sphere grains as bodies:
+  // one run integrates one or the other (docs/scenario.md, `bonds`).
+  for (const auto& a : s.templates)
+    for (const auto& b : s.templates)
+      if (a.isBonded() && b.isRigidClump())
+        root.child("particles").child(a.name).failKey(
+            "bonds", "bonded-sphere and rigid multi-sphere templates in separate scenarios",
+            fmt::format("bonded template '{}' beside rigid multi-sphere template '{}'", a.name, b.name),
+            "give the multi-sphere template bonds too, or run it in its own scenario");
   std::vector<std::string> wallKeys;  // the walls: key of each wall (a rig's parts share theirs)
   if (auto w = root.optionalChild("walls")) {
     w->requireMap("walls by name");

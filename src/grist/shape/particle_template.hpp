@@ -8,6 +8,7 @@
 #include "grist/core/vec3.hpp"
 #include "grist/material/material.hpp"
 #include "grist/particles/size_distribution.hpp"
+#include "grist/shape/bond_layout.hpp"
 #include "grist/shape/shape_spec.hpp"
 
 namespace grist {
@@ -27,8 +28,14 @@ struct ParticleTemplate {
   int material = -1;
   SizeDistribution diameter = SizeDistribution::fixed(1e-3);  ///< spheres
   std::optional<ClumpTemplateSpec> clump;                      ///< multi-sphere grains
+  /// Bonded-sphere grain (multi-sphere only): the spheres are free bodies
+  /// held by parallel bonds instead of one rigid body.
+  std::optional<BondSpec> bonds;
 
   bool isClump() const { return clump.has_value(); }
+  bool isBonded() const { return bonds.has_value(); }
+  /// A multi-sphere template integrated as one rigid body.
+  bool isRigidClump() const { return clump.has_value() && !bonds.has_value(); }
   /// Diameter for spheres, the shape's size (e.g. grain length) for clumps.
   const SizeDistribution& sizes() const { return clump ? clump->size : diameter; }
   double density(const Material& m) const;

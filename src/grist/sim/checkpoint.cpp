@@ -107,6 +107,7 @@ std::string Simulation::checkpointBytes() const {
   ParticleStore::forEachArray(P, [&](const char*, const auto& v, bool) { writeArray(w, v); });
   writeArray(w, positionAtBuild_);
   BodyStore::forEachArray(bodies_, [&](const char*, const auto& v) { writeArray(w, v); });
+  bonds_.save(w);  // before the pair histories: which pairs the list leaves out
   writeArray(w, neighbors_.history);
   writeArray(w, wallContacts_.start);
   writeArray(w, wallContacts_.surface);
@@ -292,6 +293,7 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   for (int m : P.material)
     if (m < 0 || m >= materialCount_) r.fail("a material index out of range");
   checkRestoredBodies(r);
+  bonds_.load(r, scenario_.templates, nextId_);
 
   // The neighbour list from the positions it was built at: same order, same pairs.
   cellOfParticle_.resize(n);
@@ -305,6 +307,12 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   buildNeighborList(grid_, cellStart_, cellOfParticle_, positionAtBuild_, P.radius, listSkin_, neighbors_,
                     rigid_ ? P.body.data() : nullptr);
   if (rigid_) indexBodyElements();
+  if (!bonds_.empty()) {
+    // The pairs left out at the last build, as stored (a bond that broke
+    // since stays out until the pending rebuild).
+    bonds_.index(P.id, time_);
+    dropPairs(neighbors_, bonds_.exclusions(false));
+  }
   restoreVec(r, neighbors_.history, neighbors_.pairs(), "pair histories");
   WallContactList& W = wallContacts_;
   restoreVec(r, W.start, n + 1, "wall candidate offsets");
@@ -366,7 +374,7 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   rs.checkpointInterval = ci;
   pairContactsOf_.assign(n, 0);
   wallContactsOf_.assign(n, 0);
-  needRebuild_ = false;
+  needRebuild_ = bonds_.pendingRebuild;
   resumeOutput_.reset();
   if (r.pod<std::uint8_t>()) resumeOutput_ = std::make_unique<OutputProgress>(OutputProgress::load(r));
   measurements_->load(r);

@@ -109,6 +109,29 @@ void Inserter::commit(const InsertSpec& in, State& st, const BodyGeometry& g, co
       addToHash(static_cast<std::uint32_t>(e));
     }
     sim_.placeElements(first);
+  } else if (t.isBonded()) {
+    // A bonded grain: each sphere a free body of its own mass and inertia,
+    // moving with the grain's rigid motion; bonds between the spheres whose
+    // surfaces are within the gap (bond_layout.hpp), at rest at this length.
+    const double rho = t.density(sim_.scenario().materials[t.material]);
+    std::vector<std::int64_t> ids(g.radii.size());
+    for (std::size_t k = 0; k < g.radii.size(); ++k) {
+      ids[k] = k == 0 ? id : sim_.nextId_++;
+      const Vec3 arm = q.rotate(g.offsets[k]);
+      const std::size_t e = P.add(ids[k], in.particleTemplate, t.material, g.radii[k], rho, c + arm,
+                                  v + cross(w, arm), w);
+      sim_.positionAtBuild_.push_back(c + arm);
+      addToHash(static_cast<std::uint32_t>(e));
+    }
+    for (const BondPair& bp : bondPairs(g.offsets, g.radii, t.bonds->radiusFraction, t.bonds->gap)) {
+      Bond b;
+      b.a = ids[bp.a];
+      b.b = ids[bp.b];
+      b.templateId = in.particleTemplate;
+      b.length0 = bp.length;
+      b.radius = bp.radius;
+      sim_.bonds_.add(b);
+    }
   } else {
     const std::size_t e = P.add(id, in.particleTemplate, t.material, g.radii[0],
                                 t.density(sim_.scenario().materials[t.material]), c, v, w);

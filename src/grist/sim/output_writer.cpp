@@ -46,6 +46,8 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   if (wants("contacts"))
     tables.emplace("contacts", CsvTable({"time", "particles", "particle_particle", "particle_wall",
                                          "contacts_per_particle", "neighbor_pairs"}));
+  if (wants("bonds"))
+    tables.emplace("bonds", CsvTable({"time", "bonds_initial", "bonds_intact", "bonds_broken", "fragments"}));
   if (wants("walls")) {
     std::vector<std::string> cols = {"time"};
     for (const auto& w : s.walls) {
@@ -67,8 +69,8 @@ OutputWriter::OutputWriter(const Simulation& sim, std::filesystem::path director
   }
   if (resumeFrom) {
     frames_ = static_cast<int>(resumeFrom->frames);
-    PvdSeries* pvd[3] = {&particlesPvd_, &bodiesPvd_, &wallsPvd_};
-    for (int k = 0; k < 3; ++k)
+    PvdSeries* pvd[4] = {&particlesPvd_, &bodiesPvd_, &wallsPvd_, &bondsPvd_};
+    for (int k = 0; k < 4; ++k)
       for (const auto& [t, f] : resumeFrom->pvd[k]) pvd[k]->add(t, f);
   }
   if (s.output.vtk) {
@@ -140,11 +142,11 @@ bool OutputWriter::isGristOutput(const std::string& folder, const std::string& n
   };
   if (folder.empty())
     for (const char* n : {"results.json", "run.json", "energy.csv", "contacts.csv", "walls.csv", "particles.csv",
-                          "particles.pvd", "bodies.pvd", "walls.pvd"})
+                          "bonds.csv", "particles.pvd", "bodies.pvd", "walls.pvd", "bonds.pvd"})
       if (name == n) return true;
   if (folder == "vtk")
     return name == "walls.vtp" || startsEnds("particles_", ".vtp") || startsEnds("bodies_", ".vtp") ||
-           startsEnds("walls_", ".vtp");
+           startsEnds("walls_", ".vtp") || startsEnds("bonds_", ".vtp");
   if (folder == "particles") return startsEnds("particles_", ".csv");
   if (folder == "checkpoints") return startsEnds("checkpoint_", ".grist");
   // A measurement's files are named after it (docs/measurements.md).
@@ -206,6 +208,13 @@ void OutputWriter::frame() {
       if (s.walls[w].isMoving()) row.push_back(sim_.wallTravel(static_cast<int>(w)));
     }
     add(it, row);
+  }
+  if (auto it = series_.find("bonds"); it != series_.end()) {
+    const BondStore& B = sim_.bonds();
+    const auto initial = static_cast<double>(B.bonds.size());
+    const auto broken = static_cast<double>(B.broken);
+    add(it, {t, initial, initial - broken, broken,
+             static_cast<double>(B.fragments(sim_.particles(), s.templates).size())});
   }
   if (wants("particles")) writeParticleRecords();
   if (s.output.vtk) writeVtk();
@@ -298,6 +307,7 @@ void OutputWriter::writeVtk() {
     wallsPvd_.add(sim_.time(), "vtk/" + wname);
     writeFileAtomic(dir_ / "walls.pvd", wallsPvd_.str());
   }
+  if (!sim_.bonds().empty()) writeBrokenBonds();
   if (!rigid) return;
   const BodyStore& B = sim_.bodies();
   VtkArray bid{"id", 1, {}, {}}, bvel{"velocity", 3, {}, {}}, bomega{"angular_velocity", 3, {}, {}},
@@ -321,11 +331,32 @@ void OutputWriter::writeVtk() {
   writeFileAtomic(dir_ / "bodies.pvd", bodiesPvd_.str());
 }
 
+void OutputWriter::writeBrokenBonds() {
+  const BondStore& B = sim_.bonds();
+  const ParticleStore& P = sim_.particles();
+  std::vector<std::array<Vec3, 2>> lines;
+  VtkArray a{"id_a", 1, {}, {}}, b{"id_b", 1, {}, {}}, when{"broken_at", 1, {}, {}}, radius{"bond_radius", 1, {}, {}};
+  constexpr std::uint32_t kGone = 0xffffffffu;
+  for (std::size_t k = 0; k < B.bonds.size(); ++k) {
+    const Bond& bond = B.bonds[k];
+    if (!bond.broken || B.indexA(k) == kGone || B.indexB(k) == kGone) continue;  // a sphere that left is not drawn
+    lines.push_back({P.position[B.indexA(k)], P.position[B.indexB(k)]});
+    a.i64.push_back(bond.a);
+    b.i64.push_back(bond.b);
+    when.f64.push_back(bond.brokenAt);
+    radius.f64.push_back(bond.radius);
+  }
+  const std::string name = fmt::format("bonds_{:06d}.vtp", frames_);
+  writeFileAtomic(dir_ / "vtk" / name, vtkLines(lines, {a, b, when, radius}));
+  bondsPvd_.add(sim_.time(), "vtk/" + name);
+  writeFileAtomic(dir_ / "bonds.pvd", bondsPvd_.str());
+}
+
 OutputProgress OutputWriter::progress() const {
   OutputProgress p;
   p.frames = frames_;
-  const PvdSeries* pvd[3] = {&particlesPvd_, &bodiesPvd_, &wallsPvd_};
-  for (int k = 0; k < 3; ++k)
+  const PvdSeries* pvd[4] = {&particlesPvd_, &bodiesPvd_, &wallsPvd_, &bondsPvd_};
+  for (int k = 0; k < 4; ++k)
     for (std::size_t e = 0; e < pvd[k]->size(); ++e) p.pvd[k].emplace_back(pvd[k]->time(e), pvd[k]->file(e));
   for (const auto& [name, series] : series_) p.seriesBytes.emplace_back(name + ".csv", series.file->length());
   if (particlesLong_) p.seriesBytes.emplace_back("particles.csv", particlesLong_->length());

@@ -29,7 +29,7 @@ class BinaryReader;
 /// the byte length of each appended series file. Part of the checkpoint.
 struct OutputProgress {
   std::int64_t frames = 0;
-  std::vector<std::pair<double, std::string>> pvd[3];  ///< particles, bodies, walls
+  std::vector<std::pair<double, std::string>> pvd[4];  ///< particles, bodies, walls, broken bonds
   std::vector<std::pair<std::string, std::uint64_t>> seriesBytes;  ///< file name, length
   void save(BinaryWriter& w) const;
   static OutputProgress load(BinaryReader& r);
@@ -68,6 +68,8 @@ class OutputWriter {
   bool wants(const std::string& series) const;
   void removeStaleOutput();
   void writeWalls(const std::string& name);
+  /// Broken bonds as lines between their spheres' current centres (vtk/bonds_*.vtp, bonds.pvd).
+  void writeBrokenBonds();
   /// The series file `name` (e.g. "energy.csv"): new with its header, or cut back to the checkpoint's length.
   std::unique_ptr<AppendFile> openSeries(const std::string& name, const std::string& header,
                                          const OutputProgress* resumeFrom);
@@ -75,7 +77,7 @@ class OutputWriter {
   const Simulation& sim_;
   std::filesystem::path dir_;
   std::unique_ptr<FolderLock> lock_;
-  PvdSeries particlesPvd_, bodiesPvd_, wallsPvd_;
+  PvdSeries particlesPvd_, bodiesPvd_, wallsPvd_, bondsPvd_;
   std::vector<Vec3> wallVerts_;         ///< triangles of all walls, reference pose
   std::vector<std::int64_t> wallOf_;    ///< wall index of each triangle
   struct Series {

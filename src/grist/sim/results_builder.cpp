@@ -8,6 +8,19 @@
 namespace grist {
 
 
+nlohmann::json bondResults(const Simulation& sim) {
+  const BondStore& B = sim.bonds();
+  const auto initial = static_cast<long long>(B.bonds.size());
+  const std::vector<Fragment> fr = B.fragments(sim.particles(), sim.scenario().templates);
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const Fragment& f : fr)
+    pieces.push_back({{"spheres", f.spheres}, {"mass", f.mass}, {"size", f.size}});
+  nlohmann::json j = {{"initial", initial}, {"broken", B.broken}, {"intact", initial - B.broken}};
+  j["fragments"] = {{"count", fr.size()}, {"largest_mass", fr.empty() ? 0.0 : fr.front().mass},
+                    {"largest_size", fr.empty() ? 0.0 : fr.front().size}, {"pieces", pieces}};
+  return j;
+}
+
 nlohmann::json buildResults(Simulation& sim, const RunSegment& segment) {
   const Scenario& s = sim.scenario();
   const RunState& rs = sim.runState();
@@ -33,6 +46,7 @@ nlohmann::json buildResults(Simulation& sim, const RunSegment& segment) {
   if (sim.rigidBodies())
     results["energy"]["rotational_by_principal_axis"] = {e.rotationalByAxis.x, e.rotationalByAxis.y,
                                                          e.rotationalByAxis.z};
+  if (!sim.bonds().empty()) results["bonds"] = bondResults(sim);
   results["measurements"] = sim.measurements()->results();
   nlohmann::json wallsJson = nlohmann::json::object();
   for (std::size_t w = 0; w < s.walls.size(); ++w) {

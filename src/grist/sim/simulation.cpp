@@ -71,6 +71,17 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
     }
   }
   d.rayleighTime = tr;
+  // Bonds: the period of the stiffest bond on the lightest bonded sphere.
+  // The shear spring acting at the sphere's surface turns it 2.5 times as
+  // stiffly as it pushes it (I = 0.4 m r^2), hence 2.5 k_s.
+  for (const auto& t : s.templates) {
+    if (!t.isBonded()) continue;
+    const Material& m = s.materials[t.material];
+    const double r = 0.5 * t.minElementDiameter(), rb = t.bonds->radiusFraction * 0.5 * t.maxElementDiameter();
+    const double k = kPi * rb * rb * std::max(t.bonds->params.normalStiffness, 2.5 * t.bonds->params.shearStiffness);
+    const double tb = std::sqrt(t.density(m) * sphereVolume(r) / k);
+    d.bondTime = d.bondTime > 0 ? std::min(d.bondTime, tb) : tb;
+  }
   // Highest expected impact speed: the largest insertion speed plus free fall
   // across the domain height along gravity.
   double vIns = 0, height = 0;
@@ -94,6 +105,7 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
     d.collisionTime = hertzCollisionTime(0.5 * smallestMass, 0.5 * smallestRadius, eStar, d.expectedSpeed);
   if (s.timestep.automatic) {
     d.timestep = s.timestep.value * tr;
+    if (d.bondTime > 0) d.timestep = std::min(d.timestep, s.timestep.value * d.bondTime);
     if (smallestRadius > 0) {
       // Pairs with a linear spring: also resolve their contact.
       const double tcl = s.shortestLinearContactTime(0.5 * smallestMass);
@@ -104,6 +116,9 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
     if (d.timestep > 0.3 * tr)
       d.warnings.push_back(fmt::format("time step {:.3g} s is above 0.3 of the Rayleigh time step ({:.3g} s)",
                                        d.timestep, tr));
+    if (d.bondTime > 0 && d.timestep > 0.3 * d.bondTime)
+      d.warnings.push_back(fmt::format("time step {:.3g} s is above 0.3 of the bond period ({:.3g} s)", d.timestep,
+                                       d.bondTime));
   }
   if (!s.timestep.automatic && !modelInfo(ContactSlot::Normal, s.contactModel.model[0]).linearStiffness &&
       d.collisionTime > 0 &&
@@ -151,7 +166,7 @@ void Simulation::setup() {
   inserter_->insertDue(0.0);
   rebuild();
   recordInitialOverlaps();
-  computeForces();
+  computeForces(false);
   accountWalls();
   for (auto& w : walls_) w.work = 0;  // no work before the first step
   if (rigid_) reduceToBodies();  // the first kick needs body forces too
@@ -184,7 +199,7 @@ void Simulation::prepare() {
   double dmax = 0;
   for (const auto& t : scenario_.templates) {
     dmax = std::max(dmax, t.maxElementDiameter());
-    if (t.isClump()) rigid_ = true;
+    if (t.isRigidClump()) rigid_ = true;
   }
   skin_ = scenario_.skinFraction * dmax;
   maxDiameter_ = dmax;
@@ -198,6 +213,7 @@ void Simulation::prepare() {
   meshes_.clear();
   particles_ = ParticleStore{};
   bodies_ = BodyStore{};
+  bonds_ = BondStore{};
   positionAtBuild_.clear();
   nextId_ = 0;
   for (int w = 0; w < static_cast<int>(scenario_.walls.size()); ++w) {
@@ -296,6 +312,7 @@ void Simulation::rebuild() {
   buildNeighborList(grid_, cellStart_, cellOfParticle_, P.position, P.radius, listSkin_, neighbors_,
                     rigid_ ? P.body.data() : nullptr);
   if (rigid_) indexBodyElements();
+  if (!bonds_.empty()) indexBonds();
   restoreHistory(saved, oldToNew, neighbors_);
 
   buildWallCandidates(&oldToNew);
@@ -417,9 +434,19 @@ void Simulation::secondHalf() {
   });
 }
 
-void Simulation::computeForces() {
+void Simulation::computeForces(bool advanceBonds) {
   wallNarrowPhase();
   forceKernel_(*this);
+  // After the pair pass, into the same per-particle sums; a failed bond's
+  // pair joins the neighbour list at the next step's rebuild.
+  if (advanceBonds && !bonds_.empty() && bonds_.apply(particles_, scenario_.templates, dt_, time_ + dt_) > 0)
+    needRebuild_ = true;
+}
+
+void Simulation::indexBonds() {
+  bonds_.index(particles_.id, time_);
+  dropPairs(neighbors_, bonds_.exclusions(true));
+  bonds_.pendingRebuild = false;
 }
 
 void Simulation::step() {

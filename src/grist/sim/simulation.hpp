@@ -14,6 +14,7 @@
 #include "grist/neighbor/neighbor_list.hpp"
 #include "grist/particles/body_store.hpp"
 #include "grist/particles/particle_store.hpp"
+#include "grist/sim/bond_store.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/force_loops.hpp"
 #include "grist/sim/run_estimate.hpp"
@@ -28,7 +29,7 @@ struct ScenarioDigest;
 /// scenario hash 8, payload length 8, payload checksum 8 bytes.
 inline constexpr std::size_t kCheckpointHeaderBytes = 8 + 4 + 4 + 8 + 8 + 8;
 /// The checkpoint format this grist writes and reads (docs/checkpoint.md).
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+inline constexpr std::uint32_t kCheckpointVersion = 4;  // 4: bonds (sim/bond_store.hpp)
 
 
 class Inserter;
@@ -117,6 +118,7 @@ struct Energies {
 /// Derived numbers `grist check` prints and the run uses.
 struct DerivedNumbers {
   double rayleighTime = 0;   ///< s, smallest particle
+  double bondTime = 0;       ///< s, sqrt(m / (A max(k_n, 2.5 k_s))) of the stiffest bond on the lightest sphere (0: no bonds)
   double timestep = 0;       ///< s, used
   double collisionTime = 0;  ///< s, Hertz, two smallest particles at the highest expected speed
   double expectedSpeed = 0;  ///< m/s, used for the collision time
@@ -152,6 +154,8 @@ class Simulation {
   /// particles() holds their spheres (id = body id).
   const BodyStore& bodies() const { return bodies_; }
   bool rigidBodies() const { return rigid_; }
+  /// The bonds of bonded-sphere grains (empty without them).
+  const BondStore& bonds() const { return bonds_; }
   /// Index of the body with this id, or -1.
   long long bodyIndexOf(std::int64_t id) const;
   double time() const { return time_; }
@@ -249,7 +253,12 @@ class Simulation {
   void driveWallsSecondHalf();
   /// Force, torque, power, work and processed mass per wall, from this step's contacts.
   void accountWalls();
-  void computeForces();
+  /// Contact forces, then (unless at setup, where every bond is at rest at
+  /// its reference length) the bonds' (bond_store.hpp).
+  void computeForces(bool advanceBonds = true);
+  /// The bond store's particle indices and the bonded pairs left out of the
+  /// neighbour list just built (before its histories are restored).
+  void indexBonds();
   /// Wall narrow phase: which wall candidates touch (or are within adhesive
   /// reach) this step, with their normal, point and distance, and the one
   /// hand-over rule of mesh contact histories (handOverMeshHistory).
@@ -273,6 +282,7 @@ class Simulation {
   DerivedNumbers derived_;
   ParticleStore particles_;
   BodyStore bodies_;
+  BondStore bonds_;
   bool rigid_ = false;  ///< some template is a multi-sphere: integrate bodies, not spheres
   std::vector<PairParams> pairs_;
   int materialCount_ = 0;
