@@ -43,6 +43,18 @@ int check(const std::string& file) {
                c.shape.spheres.size(), c.shape.description, c.size.describe(), m.name);
     fmt::print("                mean grain volume {:.4g} m3, density {:.4g} kg/m3, mean mass {:.4g} kg\n",
                t.meanVolume(), t.density(m), t.meanVolume() * t.density(m));
+    if (t.isBonded()) {
+      // The bonds of one grain at its mean size (bond_layout.hpp).
+      const double f = c.size.meanDiameter() / c.shape.referenceSize;
+      std::vector<grist::Vec3> centres;
+      std::vector<double> radii;
+      for (const auto& e : c.shape.spheres) centres.push_back(e.centre * f), radii.push_back(e.radius * f);
+      const auto& b = *t.bonds;
+      fmt::print("                bonded: {} bonds per grain (gap {} m), bond radius {} x the smaller sphere, "
+                 "k_n {:.4g} Pa/m, k_s {:.4g} Pa/m, strengths {:.4g} / {:.4g} Pa\n",
+                 grist::bondPairs(centres, radii, b.radiusFraction, b.gap).size(), b.gap, b.radiusFraction,
+                 b.params.normalStiffness, b.params.shearStiffness, b.params.tensileStrength, b.params.shearStrength);
+    }
   }
   fmt::print("walls           {}\n", s.walls.size());
   for (const auto& m : s.measures)
@@ -63,8 +75,12 @@ int check(const std::string& file) {
   fmt::print("memory          about {:.0f} MiB estimated for {:.3g} spheres\n", d.estimatedMemory / 1048576.0,
              d.expectedSpheres);
   fmt::print("rayleigh step   {:.4g} s\n", d.rayleighTime);
+  const bool byBond = d.bondTime > 0 && d.bondTime < d.rayleighTime;
+  if (d.bondTime > 0) fmt::print("bond period     {:.4g} s (sqrt(m / (A max(k_n, 2.5 k_s))), lightest sphere)\n", d.bondTime);
   fmt::print("time step       {:.4g} s ({})\n", d.timestep,
-             s.timestep.automatic ? fmt::format("auto, {} x Rayleigh", s.timestep.value) : std::string("given"));
+             s.timestep.automatic
+                 ? fmt::format("auto, {} x {}", s.timestep.value, byBond ? "bond period" : "Rayleigh")
+                 : std::string("given"));
   fmt::print("collision time  {:.4g} s (Hertz, smallest pair at {:.3g} m/s) = {:.0f} steps\n", d.collisionTime,
              d.expectedSpeed, d.collisionTime / d.timestep);
   const double total = grist::plannedDuration(s);

@@ -262,3 +262,27 @@ TEST(Bonds, ImpactDoesNotDependOnTheThreadCount) {
   EXPECT_GT(one.bonds().broken, 0);
   expectIdentical(snap(one), snap(two));
 }
+
+TEST(Bonds, FragmentsAreTheGroupsThatIntactBondsHold) {
+  // Two bonded spheres: one fragment of twice a sphere's volume, diameter
+  // 2^(1/3) d; once the bond has failed, two fragments of one sphere each.
+  Simulation sim = make(chainScenario(2, 0.0));
+  sim.setup();
+  ParticleStore& P = sim.particles();
+  const double m = 1300 * sphereVolume(kR);
+  auto frags = sim.bonds().fragments(P, sim.scenario().templates);
+  ASSERT_EQ(frags.size(), 1u);
+  EXPECT_EQ(frags[0].spheres, 2u);
+  EXPECT_NEAR(frags[0].mass, 2 * m, 1e-12 * m);
+  EXPECT_NEAR(frags[0].size, std::cbrt(2.0) * 2 * kR, 1e-12 * kR);
+  for (std::size_t i = 0; i < P.size(); ++i) hold(P, i, P.id[i] == 0 ? Vec3{} : Vec3{1e-2, 0, 0});
+  for (int s = 0; s < 2000 && sim.bonds().broken == 0; ++s) sim.step();
+  ASSERT_EQ(sim.bonds().broken, 1);
+  frags = sim.bonds().fragments(P, sim.scenario().templates);
+  ASSERT_EQ(frags.size(), 2u);
+  for (const Fragment& f : frags) {
+    EXPECT_EQ(f.spheres, 1u);
+    EXPECT_NEAR(f.mass, m, 1e-12 * m);
+    EXPECT_NEAR(f.size, 2 * kR, 1e-12 * kR);
+  }
+}
