@@ -9,6 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "grist/core/constants.hpp"
@@ -285,4 +289,61 @@ TEST(Bonds, FragmentsAreTheGroupsThatIntactBondsHold) {
     EXPECT_NEAR(f.mass, m, 1e-12 * m);
     EXPECT_NEAR(f.size, 2 * kR, 1e-12 * kR);
   }
+}
+
+TEST(Bonds, BondedSpheresFeelTheBondNotTheContact) {
+  // Two spheres overlapping by 10 % of a diameter (as in the axisymmetric and
+  // triaxial layouts), bonded at rest: the pair is left out of the contact
+  // list, so nothing pushes them apart and they stay exactly at rest.
+  std::string yaml = chainScenario(2, 0.0);
+  const std::string from = fmt::format("[{}, 0, 0, {}]", 2 * kR, kR);
+  yaml.replace(yaml.find(from), from.size(), fmt::format("[{}, 0, 0, {}]", 1.8 * kR, kR));
+  Simulation sim = make(yaml);
+  sim.setup();
+  ASSERT_EQ(sim.bonds().bonds.size(), 1u);
+  const double L0 = sim.bonds().bonds[0].length0;
+  EXPECT_NEAR(L0, 1.8 * kR, 1e-12 * kR);
+  for (int s = 0; s < 1000; ++s) sim.step();
+  const ParticleStore& P = sim.particles();
+  EXPECT_NEAR(norm(P.position[0] - P.position[1]), L0, 1e-12 * kR);
+  EXPECT_EQ(norm(P.velocity[0]) + norm(P.velocity[1]), 0.0);
+  EXPECT_EQ(sim.particleContacts(), 0u);
+}
+
+TEST(Bonds, ResultsSeriesAndVtkReportTheBonds) {
+  // The 2 x 2 x 3 block has 6 + 6 + 8 = 20 face bonds. Run the impact for
+  // 5 ms with output: results.json, bonds.csv and the last VTK frame of
+  // broken bonds must agree with the bond store.
+  std::string yaml = impactScenario();
+  yaml.replace(yaml.find("duration: 1.0"), 13, "duration: 0.005");
+  yaml += "output: {interval: 0.001, vtk: true, series: [bonds]}\n";
+  const std::string dir = ::testing::TempDir() + "grist_bonds_output";
+  std::filesystem::remove_all(dir);
+  Simulation sim(parseScenario(yaml, "bonds.yaml"), RunOptions{dir, 1, false, true});
+  sim.run();
+  const nlohmann::json b = nlohmann::json::parse(sim.lastResults()).at("bonds");
+  EXPECT_EQ(b.at("initial").get<long long>(), 20);
+  const long long broken = sim.bonds().broken;
+  ASSERT_GT(broken, 0);
+  EXPECT_EQ(b.at("broken").get<long long>(), broken);
+  EXPECT_EQ(b.at("intact").get<long long>(), 20 - broken);
+  const auto frags = sim.bonds().fragments(sim.particles(), sim.scenario().templates);
+  EXPECT_EQ(b.at("fragments").at("count").get<std::size_t>(), frags.size());
+  double mass = 0;
+  for (const auto& p : b.at("fragments").at("pieces")) mass += p.at("mass").get<double>();
+  EXPECT_NEAR(mass, 12 * 1300 * sphereVolume(kR), 1e-12);  // every sphere in exactly one fragment
+  // The series' last row and the frame's broken-bond lines.
+  std::ifstream csv(dir + "/bonds.csv");
+  std::string line, last;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "time,bonds_initial,bonds_intact,bonds_broken,fragments");
+  while (std::getline(csv, line)) last = line;
+  EXPECT_NE(last.find(fmt::format(",20,{},{},{}", 20 - broken, broken, frags.size())), std::string::npos) << last;
+  std::ifstream pvd(dir + "/bonds.pvd");
+  std::string pvdText((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+  const std::size_t at = pvdText.rfind("vtk/bonds_");
+  ASSERT_NE(at, std::string::npos);
+  std::ifstream vtp(dir + "/" + pvdText.substr(at, 20));
+  std::string vtpText((std::istreambuf_iterator<char>(vtp)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vtpText.find(fmt::format("NumberOfLines=\"{}\"", broken)), std::string::npos);
 }
