@@ -85,6 +85,14 @@ expect_bad restitution "$(line_of "$tmp/restitution.yaml" 1.2)" "interactions[1]
 mutate wallbox "max: [0.01, 0.01, 0.02], material" "max: [0.01, 0.0, 0.02], material"
 expect_bad wallbox "$(line_of "$tmp/wallbox.yaml" "max: [0.01, 0.0, 0.02]")" walls.bin.max "component y"
 
+# Bonds: a grain whose gap leaves its spheres apart, and bonds on a sphere.
+mutate bondgap "bead: {material: glass, shape: sphere, diameter: 1.0e-3}" "bead: {material: glass, shape: multisphere, spheres: [[0, 0, 0, 5.0e-4], [1.5e-3, 0, 0, 5.0e-4]],
+         bonds: {normal_stiffness: 1.0e13, shear_stiffness: 5.0e12, gap: 1.0e-4, tensile_strength: 2.4e6, shear_strength: 2.4e6}}"
+expect_bad bondgap "$(line_of "$tmp/bondgap.yaml" "bonds:")" particles.bead.bonds.gap "bonds no pair of spheres"
+mutate bondsphere "diameter: 1.0e-3}" "diameter: 1.0e-3,
+         bonds: {normal_stiffness: 1.0e13, shear_stiffness: 5.0e12, tensile_strength: 2.4e6, shear_strength: 2.4e6}}"
+expect_bad bondsphere "$(line_of "$tmp/bondsphere.yaml" "bonds:")" particles.bead.bonds "sphere template"
+
 mutate material "bead: {material: glass" "bead: {material: glas"
 expect_bad material "$(line_of "$tmp/material.yaml" "material: glas,")" particles.bead.material "did you mean 'glass'"
 
