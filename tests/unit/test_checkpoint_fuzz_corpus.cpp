@@ -112,3 +112,60 @@ TEST(CheckpointFuzzCorpus, ValidChecksumButImpossibleValuesAreRefused) {
   put(p, radius0, -1.0e-3);
   expectRefused(p, {"sphere 0: radius"});
 }
+
+TEST(CheckpointFuzzCorpus, ImpossibleBondsAreRefused) {
+  // The bonded scenario after some steps; its first bond's record
+  // (sim/bond_store.cpp, BondStore::save: ids a, b, template, broken,
+  // excluded, reference length, radius, ...) found by its bytes.
+  fs::current_path(GRIST_SOURCE_DIR);
+  const grist::Scenario& sc = scenario(2);
+  grist::Simulation sim(sc, quiet());
+  sim.setup();
+  for (int n = 0; n < 7; ++n) sim.step();
+  const std::string good = sim.checkpointBytes().substr(kHeader);
+  ASSERT_FALSE(sim.bonds().empty());
+  const grist::Bond& b0 = sim.bonds().bonds[0];
+  grist::BinaryWriter w;
+  w.pod(b0.a);
+  w.pod(b0.b);
+  w.pod(b0.templateId);
+  w.pod(b0.broken);
+  w.pod(b0.excluded);
+  w.pod(b0.length0);
+  w.pod(b0.radius);
+  const std::size_t at = good.find(w.bytes());
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_EQ(good.find(w.bytes(), at + 1), std::string::npos);
+  auto refused = [&](const std::string& payload, const std::string& fragment) {
+    grist::Simulation again(sc, quiet());
+    try {
+      again.restoreCheckpointBytes(withHeader(sc, payload), "fuzz.grist");
+      ADD_FAILURE() << "accepted: " << fragment;
+    } catch (const grist::Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("fuzz.grist"), std::string::npos) << m;
+      EXPECT_NE(m.find(fragment), std::string::npos) << m;
+    }
+  };
+  {  // unchanged: restores
+    grist::Simulation again(sc, quiet());
+    EXPECT_NO_THROW(again.restoreCheckpointBytes(withHeader(sc, good), "fuzz.grist"));
+  }
+  std::string p = good;
+  put<std::int64_t>(p, at + 8, 1000000);  // an id beyond the next particle id
+  refused(p, "a bond out of range");
+  p = good;
+  put<std::int64_t>(p, at + 8, b0.a);  // a bond of a sphere to itself
+  refused(p, "a bond out of range");
+  p = good;
+  put<std::uint8_t>(p, at + 20, 2);  // a broken flag other than 0 or 1
+  refused(p, "a bond out of range");
+  p = good;
+  put<double>(p, at + 30, -1.0e-3);  // a negative bond radius
+  refused(p, "a bond out of range");
+  p = good;
+  // Flags that are consistent but disagree with the broken count.
+  put<std::uint8_t>(p, at + 20, b0.broken ? 0 : 1);
+  put<std::uint8_t>(p, at + 21, 0);
+  refused(p, "broken bonds where the count says");
+}
