@@ -55,7 +55,7 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
-                   rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight)
+                   rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight bonded_maize_kernel)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
@@ -164,3 +164,6 @@ grist_test(test_discharge unit unit/test_discharge.cpp)
 grist_test(test_measure_errors unit unit/test_measure_errors.cpp)
 grist_test(test_measure_restart verification verification/test_measure_restart.cpp)
 grist_test(test_measure_null_reasons verification verification/test_measure_null_reasons.cpp)
+# Bonded-sphere grains (seed 002; issue 12 verification item 3).
+grist_test(test_bonds verification verification/test_bonds.cpp)
+grist_test(test_parallel_bond unit unit/test_parallel_bond.cpp)

@@ -110,6 +110,31 @@ std::size_t Inserter::place(int templ, const BodyGeometry& g, const Vec3& c, con
     sim_.placeElements(first);
     return first;
   }
+  if (t.isBonded()) {
+    // A bonded grain: each sphere a free body of its own mass and inertia,
+    // moving with the grain's rigid motion; bonds between the spheres whose
+    // surfaces are within the gap (bond_layout.hpp), at rest at this length.
+    const double rho = t.density(sim_.scenario().materials[t.material]);
+    std::vector<std::int64_t> ids(g.radii.size());
+    const std::size_t first = P.size();
+    for (std::size_t k = 0; k < g.radii.size(); ++k) {
+      ids[k] = k == 0 ? id : sim_.nextId_++;
+      const Vec3 arm = q.rotate(g.offsets[k]);
+      const std::size_t e = P.add(ids[k], templ, t.material, g.radii[k], rho, c + arm, v + cross(w, arm), w);
+      sim_.positionAtBuild_.push_back(c + arm);
+      if (hash) addToHash(static_cast<std::uint32_t>(e));
+    }
+    for (const BondPair& bp : bondPairs(g.offsets, g.radii, t.bonds->radiusFraction, t.bonds->gap)) {
+      Bond bond;
+      bond.a = ids[bp.a];
+      bond.b = ids[bp.b];
+      bond.templateId = templ;
+      bond.length0 = bp.length;
+      bond.radius = bp.radius;
+      sim_.bonds_.add(bond);
+    }
+    return first;
+  }
   const std::size_t e =
       P.add(id, templ, t.material, g.radii[0], t.density(sim_.scenario().materials[t.material]), c, v, w);
   sim_.positionAtBuild_.push_back(c);
