@@ -1,5 +1,5 @@
 // The case the checkpoint fuzzer (fuzz/fuzz_checkpoint.cpp) runs, shared with
-// the corpus test (tests/unit/test_fuzz_corpus.cpp): two fixed scenarios, a
+// the corpus test (tests/unit/test_checkpoint_fuzz_corpus.cpp): fixed scenarios, a
 // payload wrapped in a valid header, restored and stepped. Paths are relative
 // to the source root (the mesh wall's STL).
 #pragma once
@@ -78,13 +78,34 @@ stages:
 output: {interval: 0.001, series: [bonds]}
 )";
 
-inline constexpr int kScenarios = 3;
-inline const char* const kTexts[kScenarios] = {kSpheres, kClumps, kBonded};
+// Tavares grains that break on a floor within the first 40 steps: the
+// reader's breakage state (fracture energies, events, relaxing fragments)
+// and the build radii of growing fragments.
+inline const char* const kBreaking = R"(simulation: {name: fk, seed: 5, gravity: [0, 0, -9.81], timestep: 1.0e-6}
+materials:
+  g: {density: 1300, youngs_modulus: 1.0e7, poisson_ratio: 0.4}
+interactions:
+  - {between: [g, g], restitution: 0.5, static_friction: 0.3}
+particles:
+  c: {material: g, shape: sphere, diameter: 8.0e-3,
+      breakage: {tavares: {e_inf: 1.0, d0: 5.0e-3, phi: 2, sigma: 0.5, gamma: 5}, t10: {max: 0.2},
+                 fragments: {minimum_size: 2.0e-3}}}
+walls:
+  floor: {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: g}
+insert:
+  - {particles: c, at: [[0, 0, 4.05e-3], [0.01, 0, 4.05e-3]], velocities: [[0, 0, -10], [0, 0, -12]]}
+stages:
+  - {name: s, duration: 0.05}
+)";
+
+inline constexpr int kScenarios = 4;
+inline const char* const kTexts[kScenarios] = {kSpheres, kClumps, kBonded, kBreaking};
 
 inline const grist::Scenario& scenario(int k) {
   static const grist::Scenario s[kScenarios] = {grist::parseScenario(kTexts[0], "fuzz_spheres.yaml"),
                                                 grist::parseScenario(kTexts[1], "fuzz_clumps.yaml"),
-                                                grist::parseScenario(kTexts[2], "fuzz_bonded.yaml")};
+                                                grist::parseScenario(kTexts[2], "fuzz_bonded.yaml"),
+                                                grist::parseScenario(kTexts[3], "fuzz_breaking.yaml")};
   return s[k];
 }
 

@@ -3,10 +3,10 @@
 // right magic, version, scenario hash, length and checksum, so the fuzzer
 // reaches the payload parser past the checksum, which catches any random
 // damage (a crafted or buggy writer's file is what this covers). The first
-// byte picks one of three scenarios: spheres against every kind of wall (a
+// byte picks one of four scenarios: spheres against every kind of wall (a
 // mesh, moving, driven, conveyor) with rate insertion and output series;
-// multi-sphere grains with a force-driven wall; or bonded-sphere grains
-// whose bonds break on a floor.
+// multi-sphere grains with a force-driven wall; bonded-sphere grains whose
+// bonds break on a floor; or Tavares grains that break on a floor.
 //
 // Any input must either restore a state that then runs three steps (or stops
 // them with the blow-up check's grist::RunError), or throw grist::Error

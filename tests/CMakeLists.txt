@@ -55,7 +55,8 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
-                   rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight bonded_maize_kernel)
+                   rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight bonded_maize_kernel
+                   rice_compression_breakage)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)

@@ -93,7 +93,7 @@ TEST(CheckpointFuzzCorpus, ValidChecksumButImpossibleValuesAreRefused) {
   }
   // Payload layout (docs/checkpoint.md): the scenario description (u64
   // length + bytes), then time, steps, dt, rebuilds, removed, next id,
-  // kinetic energy (7 x 8 bytes), then the particle arrays, each as a u64
+  // removed mass, kinetic energy (8 x 8 bytes), then the particle arrays, each as a u64
   // count and its values: id (8 B), template (4 B), material (4 B), radius.
   std::uint64_t described = 0;
   std::memcpy(&described, good.data(), 8);
@@ -104,7 +104,7 @@ TEST(CheckpointFuzzCorpus, ValidChecksumButImpossibleValuesAreRefused) {
   p = good;
   put(p, state + 16, 2 * sim.dt());
   expectRefused(p, {"a time step of", "where the scenario gives"});
-  const std::size_t radius0 = state + 56 + (8 + 8 * n) + (8 + 4 * n) + (8 + 4 * n) + 8;
+  const std::size_t radius0 = state + 64 + (8 + 8 * n) + (8 + 4 * n) + (8 + 4 * n) + 8;
   p = good;
   put(p, radius0, 1.0);
   expectRefused(p, {"sphere 0: radius 1 m outside"});
@@ -168,4 +168,37 @@ TEST(CheckpointFuzzCorpus, ImpossibleBondsAreRefused) {
   put<std::uint8_t>(p, at + 20, b0.broken ? 0 : 1);
   put<std::uint8_t>(p, at + 21, 0);
   refused(p, "broken bonds where the count says");
+}
+
+TEST(CheckpointFuzzCorpus, ImpossibleBreakageStatesAreRefused) {
+  // The breaking scenario after its grains broke (fragments relaxing); the
+  // breakage state is one JSON text at the end of the payload
+  // (sim/breakage_process.cpp, BreakageProcess::save), edited in place with
+  // texts of the same length so the payload's lengths still hold.
+  fs::current_path(GRIST_SOURCE_DIR);
+  const grist::Scenario& sc = scenario(3);
+  grist::Simulation sim(sc, quiet());
+  sim.setup();
+  for (int n = 0; n < 40; ++n) sim.step();
+  const std::string good = sim.checkpointBytes().substr(kHeader);
+  auto refused = [&](const std::string& from, const std::string& to, const std::string& fragment) {
+    ASSERT_EQ(from.size(), to.size());
+    const std::size_t at = good.rfind(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    std::string p = good;
+    p.replace(at, from.size(), to);
+    grist::Simulation fresh(sc, quiet());
+    try {
+      fresh.restoreCheckpointBytes(withHeader(sc, p), "fuzz.grist");
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const grist::Error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("fuzz.grist"), std::string::npos) << m;
+      EXPECT_NE(m.find(fragment), std::string::npos) << "no '" << fragment << "' in: " << m;
+    }
+  };
+  refused("\"units\"", "\"unitz\"", "a breakage state with missing or mistyped fields");
+  refused("\"relaxing\":[[", "\"relaxing\":{[", "a breakage state that is not JSON");
+  grist::Simulation again(sc, quiet());
+  EXPECT_NO_THROW(again.restoreCheckpointBytes(withHeader(sc, good), "fuzz.grist")) << "the unchanged payload restores";
 }
