@@ -71,6 +71,21 @@ contact_model: {{normal: hertz_mindlin}}
                      kDensity, kYoung, kNu, kSteelG, kSteelNu);
 }
 
+/// The materials and the 8 mm corn sphere of the Tavares tests (Table 6 values).
+std::string cornSpheres() {
+  return materials() + fmt::format(R"(particles:
+  corn:
+    material: corn
+    shape: sphere
+    diameter: {}
+    breakage:
+      tavares: {}
+      t10: {{max: 0.1}}
+      fragments: {{minimum_size: 2e-3}}
+)",
+                                   kD, kTavares);
+}
+
 std::string positionsList(const std::vector<Vec3>& p) {
   std::string s = "[";
   for (std::size_t k = 0; k < p.size(); ++k)
@@ -97,24 +112,15 @@ double brokenFraction(double v, int n) {
   const double end = gap / v + 0.75 * tc;
   const std::string yaml = fmt::format(R"(simulation: {{name: tavares-frequency, seed: 17, gravity: [0, 0, 0], timestep: {:.9g},
              domain: {{min: [-0.05, -0.05, -0.01], max: [{:.6g}, {:.6g}, 0.03]}}}}
-{}particles:
-  corn:
-    material: corn
-    shape: sphere
-    diameter: {}
-    breakage:
-      tavares: {}
-      t10: {{max: 0.1}}
-      fragments: {{minimum_size: 2e-3}}
-walls:
+{}walls:
   plate: {{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}}
 insert:
   - {{particles: corn, at: {}, velocity: [0, 0, {:.9g}]}}
 stages:
   - {{name: impact, duration: {:.9g}}}
 )",
-                                       dt, side * 2.5 * kD + 0.05, side * 2.5 * kD + 0.05, materials(), kD,
-                                       kTavares, positionsList(at), -v, end);
+                                       dt, side * 2.5 * kD + 0.05, side * 2.5 * kD + 0.05, cornSpheres(),
+                                       positionsList(at), -v, end);
   Simulation sim(parseScenario(yaml, "tavares_frequency.yaml"), RunOptions{"", 1, false, false, -1});
   sim.run();
   const auto j = nlohmann::json::parse(sim.lastResults());
@@ -142,16 +148,7 @@ TEST(BreakageReplacement, DamageLawOverSubCriticalImpacts) {
   const auto yamlFor = [&](double v) {
     return fmt::format(R"(simulation: {{name: damage, seed: 4, gravity: [0, 0, 0], timestep: {:.9g},
              domain: {{min: [-0.02, -0.02, -0.005], max: [0.02, 0.02, 0.035]}}}}
-{}particles:
-  corn:
-    material: corn
-    shape: sphere
-    diameter: {}
-    breakage:
-      tavares: {}
-      t10: {{max: 0.1}}
-      fragments: {{minimum_size: 2e-3}}
-walls:
+{}walls:
   floor: {{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}}
   roof: {{type: plane, point: [0, 0, 0.03], normal: [0, 0, -1], material: steel}}
 insert:
@@ -159,7 +156,7 @@ insert:
 stages:
   - {{name: bounce, duration: 1}}
 )",
-                       hertzContactTime(std::max(v, 1.0)) / 200, materials(), kD, kTavares, -v);
+                       hertzContactTime(std::max(v, 1.0)) / 200, cornSpheres(), -v);
   };
   double e0 = 0;
   {
