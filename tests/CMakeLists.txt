@@ -47,6 +47,8 @@ grist_test(test_breakage_replacement verification verification/test_breakage_rep
 set_tests_properties(test_breakage_replacement PROPERTIES ENVIRONMENT OMP_WAIT_POLICY=passive)
 grist_test(test_example_corn_drop_weight verification verification/test_example_corn_drop_weight.cpp)
 target_compile_definitions(test_example_corn_drop_weight PRIVATE GRIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+grist_test(test_example_rice_compression_breakage verification verification/test_example_rice_compression_breakage.cpp)
+target_compile_definitions(test_example_rice_compression_breakage PRIVATE GRIST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Every example scenario must pass validation (`grist check` exits 0). The
 # list is explicit; example_list_complete fails when examples/ holds a
