@@ -22,6 +22,26 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
 constexpr int kExitInterrupted = 130;
 
+/// A breakable template's model and the energies at its smallest and largest
+/// particle (docs/physics.md, "Breakage by replacement"), so a user sees
+/// what breaks a grain before the run.
+void printBreakage(const grist::ParticleTemplate& t) {
+  if (!t.breakage || t.fragment) return;
+  const grist::BreakageSpec& b = *t.breakage;
+  const double lo = t.minEquivalentDiameter(), hi = t.maxEquivalentDiameter();
+  if (b.model == grist::BreakageSpec::Model::Tavares)
+    fmt::print("                breakage: Tavares, e50 {:.4g} J/kg at {:.4g} m to {:.4g} J/kg at {:.4g} m, sigma {}\n",
+               grist::medianFractureEnergy(b.tavares, lo), lo, grist::medianFractureEnergy(b.tavares, hi), hi,
+               b.tavares.sigma);
+  else
+    fmt::print("                breakage: Ab-T10, minimum specific energy {:.4g} J/kg at {:.4g} m to {:.4g} J/kg at "
+               "{:.4g} m\n",
+               grist::minimumSpecificEnergy(b.abT10, lo), lo, grist::minimumSpecificEnergy(b.abT10, hi), hi);
+  fmt::print("                fragments: {} down to {:.4g} m (template {}), t10 at most {:.3g}\n",
+             b.distribution == grist::BreakageSpec::Distribution::GaudinSchumann ? "Gaudin-Schumann" : "incomplete beta",
+             b.minimumSize, t.name + ".fragments", b.abT10.t10_max);
+}
+
 int check(const std::string& file) {
   const grist::Scenario s = grist::loadScenario(file);
   const grist::DerivedNumbers d = grist::Simulation::derive(s);
@@ -36,6 +56,7 @@ int check(const std::string& file) {
     const grist::Material& m = s.materials[t.material];
     if (!t.isClump()) {
       fmt::print("template        {}: sphere, diameter {}, material {}\n", t.name, t.diameter.describe(), m.name);
+      printBreakage(t);
       continue;
     }
     const auto& c = *t.clump;
@@ -43,6 +64,7 @@ int check(const std::string& file) {
                c.shape.spheres.size(), c.shape.description, c.size.describe(), m.name);
     fmt::print("                mean grain volume {:.4g} m3, density {:.4g} kg/m3, mean mass {:.4g} kg\n",
                t.meanVolume(), t.density(m), t.meanVolume() * t.density(m));
+    printBreakage(t);
     if (t.isBonded()) {
       // The bonds of one grain at its mean size (bond_layout.hpp).
       const double f = c.size.meanDiameter() / c.shape.referenceSize;
