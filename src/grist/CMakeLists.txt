@@ -25,7 +25,14 @@ add_library(grist_lib STATIC
   breakage/fragment_sizes.cpp
   breakage/psd.cpp
   breakage/breakage_spec.cpp
+  io/csv_reader.cpp
   analysis/bulk_measures.cpp
+  analysis/least_squares.cpp
+  analysis/rupture_point.cpp
+  breakage/fracture_energy_fit.cpp
+  breakage/median_energy_fit.cpp
+  breakage/t10_fit.cpp
+  breakage/compression_tests.cpp
   analysis/surface_profile.cpp
   analysis/repose_angle.cpp
   analysis/drum_surface.cpp

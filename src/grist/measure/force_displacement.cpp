@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "grist/analysis/rupture_point.hpp"
 #include "grist/measure/grains.hpp"
 #include "grist/measure/measurement_types.hpp"
 
@@ -70,15 +71,7 @@ class ForceDisplacement final : public Measurement {
       d0 = d[c - 1] + a * (d[c] - d[c - 1]);
       w0 = w[c - 1] + a * (w[c] - w[c - 1]);
     }
-    std::size_t peakAt = c, rupture = f.size();
-    double run = f[c];
-    for (std::size_t k = c; k < f.size(); ++k) {
-      if (f[k] > run) run = f[k], peakAt = k;
-      if (f[k] < (1 - spec().dropFraction) * run) {
-        rupture = peakAt;
-        break;
-      }
-    }
+    const std::size_t rupture = rupturePoint(f, c, spec().dropFraction);
     std::size_t maxAt = c;
     for (std::size_t k = c; k < f.size(); ++k)
       if (f[k] > f[maxAt]) maxAt = k;
