@@ -142,6 +142,8 @@ add_test(NAME lab_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lab_exam
 set_tests_properties(lab_examples PROPERTIES LABELS verification)
 add_test(NAME cli_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_plot PROPERTIES LABELS unit)
+add_test(NAME cli_fit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_fit PROPERTIES LABELS unit)
 
 # Beverloo's law for a flat-bottomed bin (issue 11, item 5): two orifices in
 # CI (89 s of CPU time measured), all three in the opt-in calibration label.

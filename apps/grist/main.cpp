@@ -15,6 +15,7 @@
 #include "grist/sim/simulation.hpp"
 #include "repeat_command.hpp"
 #include "plot_command.hpp"
+#include "fit_command.hpp"
 
 namespace {
 
@@ -191,6 +192,25 @@ int main(int argc, char** argv) {
   checkCmd->add_option("file", file, "scenario YAML file")->required();
   CLI::App* plotCmd = app.add_subcommand("plot", "draw PNG figures of an output folder into FOLDER/plots");
   plotCmd->add_option("folder", file, "output folder of a run (results.json) or of repeats (summary.json)")->required();
+  CLI::App* fitCmd = app.add_subcommand("fit", "fit model parameters to lab tests (docs/fit.md)");
+  fitCmd->require_subcommand(1);
+  grist::FitBreakageRequest fb;
+  double kp = 0, kst = 230e9, einf = 0, d0 = 0, phi = 0;
+  CLI::App* fitBreak = fitCmd->add_subcommand("breakage", "compression tests to Tavares breakage parameters");
+  fitBreak->add_option("tests", fb.file, "CSV: grain,mass,size[,moisture],energy|specific_energy|curve")->required();
+  fitBreak->add_option("--out", fb.out, "output folder (default: <tests>_fit next to the CSV)");
+  fitBreak->add_option("--drop-fraction", fb.dropFraction, "rupture: first drop below (1 - f) x the running peak")
+      ->default_val(0.3);
+  fitBreak->add_option("--classes", fb.classes, "size class edges in m, comma separated (default: one per size)");
+  fitBreak->add_option("--k-p", kp, "particle stiffness k_p in Pa (default 0)");
+  fitBreak->add_option("--k-st", kst, "steel stiffness k_st in Pa (default 230e9)");
+  auto* einfOpt = fitBreak->add_option("--e-inf", einf, "fix e_inf (J/kg) in the e50 size model");
+  auto* d0Opt = fitBreak->add_option("--d0", d0, "fix d0 (m) in the e50 size model");
+  auto* phiOpt = fitBreak->add_option("--phi", phi, "fix phi in the e50 size model");
+  std::string t10File, t10Out;
+  CLI::App* fitT10 = fitCmd->add_subcommand("t10", "drop-weight t10 against specific energy: A and b");
+  fitT10->add_option("tests", t10File, "CSV: energy,t10 (J/kg, fraction)")->required();
+  fitT10->add_option("--out", t10Out, "output folder (default: <tests>_fit next to the CSV)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -200,6 +220,17 @@ int main(int argc, char** argv) {
   try {
     if (*checkCmd) return check(file);
     if (*plotCmd) return grist::runPlotCommand(file);
+    if (*fitT10) return grist::runFitT10(t10File, t10Out);
+    if (*fitBreak) {
+      fb.k_p = kp, fb.k_st = kst;
+      if (*einfOpt) fb.e_inf = einf;
+      if (*d0Opt) fb.d0 = d0;
+      if (*phiOpt) fb.phi = phi;
+      if (!(kp >= 0) || !(kst > 0))
+        throw grist::Error(grist::SourceLocation{"command line", 0, "--k-p/--k-st"},
+                           "stiffnesses k_p >= 0 and k_st > 0 in Pa", fmt::format("{} and {}", kp, kst));
+      return grist::runFitBreakage(fb);
+    }
     if (*modelsCmd) {
       fmt::print("{}", markdown ? grist::modelTableMarkdown() : grist::modelListText());
       return 0;
