@@ -179,6 +179,9 @@ int runFitBreakage(const FitBreakageRequest& rq) {
   writeFileAtomic(fs::path(dir) / "classes.csv", csv);
   writeFileAtomic(fs::path(dir) / "breakage.yaml", yaml);
   fmt::print("{} classes, {} tests: {}/fit.json, classes.csv, breakage.yaml\n", classes.size(), tests.size(), dir);
+  // The probability curves per class and e50 against size (python/grist_plot/breakage_fit.py); a
+  // missing matplotlib is a warning, the fit's files are written either way.
+  plotAfterRun(dir);
   return 0;
 }
 

@@ -50,6 +50,16 @@ def main(argv=None):
         return 2
     plots_dir = os.path.join(outdir, "plots")
     results_path = os.path.join(outdir, "results.json")
+    if os.path.exists(os.path.join(outdir, "fit.json")) and not os.path.exists(results_path):
+        # A `grist fit breakage` folder (docs/fit.md).
+        from . import breakage_fit
+        try:
+            for path in breakage_fit.plot(outdir):
+                print(path)
+        except common.PlotError as e:
+            _error(str(e))
+            return 2
+        return 0
     summary_path = os.path.join(outdir, "summary.json")
     is_repeat = os.path.exists(summary_path)
     written, failed = [], 0

@@ -257,3 +257,22 @@ class TestHelpers(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestBreakageFitFolder(unittest.TestCase, PngChecks):
+    def test_fit_json_gets_probability_and_e50_figures(self):
+        with tempfile.TemporaryDirectory() as d:
+            e = sorted(300 * math.exp(0.6 * x) for x in np.linspace(-2, 2, 12))
+            cls = {"size": 4.25e-3, "size_range": [4e-3, 4.5e-3], "n": 12, "specific_energies": e,
+                   "plotting_positions": [(i + 0.5) / 12 for i in range(12)],
+                   "lognormal": {"e50": {"value": 300.0}, "sigma": {"value": 0.6}}}
+            model = {"sizes": [4.25e-3, 4.75e-3], "medians": [300.0, 250.0], "e_inf": {"value": 26.87},
+                     "d0": {"value": 12.56e-3}, "phi": {"value": 2.75}, "k_p": 53.43e6, "k_st": 230e9, "r2": 0.9}
+            write_json(os.path.join(d, "fit.json"), {"command": "fit breakage", "classes": [cls],
+                                                     "size_model": [model]})
+            rc, out, err = run_main(d)
+            self.assertEqual(rc, 0, err)
+            for n in ("breakage_probability", "e50_size_model"):
+                self.assertPng(os.path.join(d, "plots", f"{n}.png"))
+            self.assertFalse(os.path.exists(os.path.join(d, "plots", "energy.png")))
+
