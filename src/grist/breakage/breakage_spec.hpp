@@ -16,7 +16,7 @@ class YamlReader;
 struct BreakageSpec {
   enum class Model { Tavares, AbT10 } model = Model::Tavares;
   TavaresParams tavares;
-  AbT10Params abT10;  ///< a, b and t10_max are the t10 law below (t10Given tells if A and b were given)
+  AbT10Params abT10;  ///< a, b and t10_max are the t10 law below (t10Law tells if A and b were given)
   /// t10 = min(A (1 - exp(-b E)), t10_max) (seed 001 eq. 12); without A and b, t10 = t10_max.
   bool t10Law = false;
   enum class Distribution { GaudinSchumann, IncompleteBeta } distribution = Distribution::GaudinSchumann;

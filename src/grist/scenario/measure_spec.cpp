@@ -211,8 +211,7 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
     if (!w.isMoving()) throw Error(m.whereWall, "a wall that tilts (with a motion)", fmt::format("'{}', which does not move", w.name));
   }
   for (const auto& name : m.energyWalls) (void)wallNamed(name, m.whereWalls, "a machine wall");
-  if (m.type == "product_size" && std::none_of(s.templates.begin(), s.templates.end(),
-                                                [](const auto& t) { return t.breakage.has_value(); }))
+  if (m.type == "product_size" && !s.anyBreakage())
     throw Error(m.where, "a scenario where something can break (a particle template with breakage:)",
                 "no template with breakage");
   if (m.type == "force_displacement") {

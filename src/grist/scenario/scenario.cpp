@@ -595,6 +595,10 @@ Scenario parseScenario(const std::string& text, const std::string& file) {
   return s;
 }
 
+bool Scenario::anyBreakage() const {
+  return std::any_of(templates.begin(), templates.end(), [](const auto& t) { return t.breakage.has_value(); });
+}
+
 Scenario loadScenario(const std::string& path) {
   // A folder opens as a stream on Linux and reads as an empty file.
   std::error_code ec;

@@ -104,6 +104,8 @@ struct Scenario {
   double shortestLinearContactTime(double mStar) const;
   /// The contact-model overrides of that interaction (all inherited when none).
   const ContactModelSpec& interactionModel(int a, int b) const;
+  /// Some particle template can break (`breakage:`).
+  bool anyBreakage() const;
 };
 
 /// Parse and validate a scenario file.

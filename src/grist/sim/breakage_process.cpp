@@ -34,7 +34,7 @@ constexpr double kFreeGrowth = 0.005;
 }  // namespace
 
 bool BreakageProcess::wanted(const Scenario& s) {
-  return std::any_of(s.templates.begin(), s.templates.end(), [](const auto& t) { return t.breakage.has_value(); });
+  return s.anyBreakage();
 }
 
 BreakageProcess::BreakageProcess(Simulation& sim) : sim_(sim) {
@@ -127,7 +127,7 @@ void BreakageProcess::beforeStep() {
   // close in by more than the skin: growth counts as motion.
   grownSinceBuild_ += growth;
   if (grownSinceBuild_ > 0.25 * sim_.skin_) sim_.needRebuild_ = true;
-  // The last step's growth still counts (afterForces); they leave the list after it.
+  // The last step's growth still counts (accumulate); they leave the list after it.
   finished_ = std::move(grown);
 }
 
