@@ -7,7 +7,9 @@
 // per grain mass (force_displacement, eq. 5-6 of Kruszelnicka et al.) must
 // be that same energy within 1 %: the grain takes 99.97 % of the work on
 // it (its compliance share against steel). Mass is conserved to round-off
-// and the product passes the largest sieve whole.
+// and the product passes the largest sieve whole. Confined under the piston,
+// the fragments cannot all grow back: replacement still puts in less than
+// 1 % of the event's energy (the budget holds them small), and says so.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,4 +49,11 @@ TEST(ExampleRiceCompressionBreakage, BreaksAtTheAbT10EnergyOfItsDraw) {
   const auto passing = j["measurements"]["product"]["passing"].get<std::vector<double>>();
   EXPECT_DOUBLE_EQ(passing.back(), 1.0);
   EXPECT_GT(j["measurements"]["product"]["fines_mass"].get<double>(), 0.0);
+  const auto& relax = j["breakage"]["relaxation"];
+  EXPECT_LT(relax["max_fraction_of_event_energy"].get<double>(), 0.01);
+  EXPECT_LT((relax["energy_added"].get<double>() + relax["work_against_other_contacts"].get<double>()) /
+                relax["event_energy"].get<double>(),
+            0.01);
+  EXPECT_GT(relax["fragments_held_small"].get<long long>(), 0) << "the press holds some fragments below full size";
+  EXPECT_LT(relax["held_radius_fraction_min"].get<double>(), 1.0);
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "grist/breakage/fragment_sizes.hpp"
 #include "grist/core/constants.hpp"
@@ -31,7 +32,17 @@ constexpr int kPlacementRounds = 4, kPlacementTries = 200;
 // its relaxation steps.
 constexpr int kMaxWaitFactor = 4;
 constexpr double kFreeGrowth = 0.005;
+// The energy replacement may put in, as a fraction of the breaking event's:
+// once the work against an event's growth reaches it, its fragments grow
+// only while they touch nothing (which costs nothing) and otherwise stay at
+// the radius they reached, with their full mass. Half the 1 % the engine
+// promises, for the step of growth booked after the check.
+constexpr double kRelaxationBudget = 0.005;
 }  // namespace
+
+bool BreakageProcess::budgetSpent(const Event& ev) {
+  return ev.relaxationWork + ev.externalWork >= kRelaxationBudget * ev.energy * ev.mass;
+}
 
 bool BreakageProcess::wanted(const Scenario& s) {
   return s.anyBreakage();
@@ -101,27 +112,55 @@ void BreakageProcess::beforeStep() {
     grownSinceBuild_ = 0;
     grownAtRebuild_ = sim_.rebuilds_;
   }
+  // Each relaxing fragment's clearance: the smallest surface gap to a
+  // neighbour-list partner or a wall it is near, from the end of the last
+  // step. A fragment that touches nothing grows fast, but by at most half
+  // its clearance a step, so that it never grows into a contact faster than
+  // the base rate (growing into one is energy put in).
+  std::vector<Relaxing*> relaxOf(P.size(), nullptr);
+  std::vector<double> clearance(P.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const auto it = relaxing_.find(P.id[i]);
+    if (it != relaxing_.end()) relaxOf[i] = &it->second;
+  }
+  const NeighborList& L = sim_.neighbors_;
+  const WallContactList& W = sim_.wallContacts_;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    for (std::uint32_t p = L.start[i]; p < L.start[i + 1]; ++p) {
+      const std::uint32_t j = L.partner[p];
+      if (!relaxOf[i] && !relaxOf[j]) continue;
+      const double gap = norm(P.position[i] - P.position[j]) - P.radius[i] - P.radius[j];
+      clearance[i] = std::min(clearance[i], gap);
+      clearance[j] = std::min(clearance[j], gap);
+    }
+    if (!relaxOf[i]) continue;
+    for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k)
+      clearance[i] = std::min(clearance[i], W.distance[k] - P.radius[i]);
+  }
   double growth = 0;
   std::vector<std::int64_t> grown;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    const auto it = relaxing_.find(P.id[i]);
-    if (it == relaxing_.end()) continue;
-    Relaxing& g = it->second;
+    Relaxing* gp = relaxOf[i];
+    if (!gp) continue;
+    Relaxing& g = *gp;
     g.grown = 0;
     if (g.pressed && g.waited < kMaxWaitFactor * g.steps) {
       ++g.waited;
       continue;
     }
+    if (g.touched && budgetSpent(events_[g.event])) continue;  // held small: confined
     // Grow at the base rate while touching anything; a fragment that touches
     // nothing doubles its rate each step, up to kFreeGrowth of its radius
-    // per step: growing costs energy only against a contact.
+    // per step and half its clearance: growing costs energy only against a
+    // contact.
     const double base = (g.fullRadius - g.placedRadius) / g.steps;
     g.rate = g.touched ? base : std::min(2 * g.rate, std::max(base, kFreeGrowth * g.fullRadius));
-    const double r = std::min(g.fullRadius, P.radius[i] + g.rate);
+    const double step = g.touched ? g.rate : std::min(g.rate, std::max(base, 0.5 * clearance[i]));
+    const double r = std::min(g.fullRadius, P.radius[i] + step);
     g.grown = r - P.radius[i];
     growth = std::max(growth, g.grown);
     P.radius[i] = r;
-    if (r >= g.fullRadius) grown.push_back(it->first);
+    if (r >= g.fullRadius) grown.push_back(P.id[i]);
   }
   // A neighbour list built with a skin stays valid while no two spheres
   // close in by more than the skin: growth counts as motion.
@@ -439,12 +478,21 @@ nlohmann::json BreakageProcess::results() const {
     fragments += ev.fragments;
     eventEnergy += ev.energy * ev.mass;
     worstMomentum = std::max(worstMomentum, ev.momentumError);
-    if (ev.growing == 0) {
-      ++relaxed;
-      relaxation += ev.relaxationWork;
-      external += ev.externalWork;
-      worstRelaxation = std::max(worstRelaxation, ev.relaxationWork / (ev.energy * ev.mass));
-    }
+    if (ev.growing == 0) ++relaxed;
+    // Work so far, relaxed or not: a confined event's fragments may never
+    // reach full size, and what they put in counts all the same.
+    relaxation += ev.relaxationWork;
+    external += ev.externalWork;
+    worstRelaxation = std::max(worstRelaxation, (ev.relaxationWork + ev.externalWork) / (ev.energy * ev.mass));
+  }
+  // Fragments held below full size because their event spent its budget.
+  long long held = 0;
+  double smallest = 1;
+  for (std::size_t i = 0; i < P.size() && !relaxing_.empty(); ++i) {
+    const auto it = relaxing_.find(P.id[i]);
+    if (it == relaxing_.end() || !budgetSpent(events_[it->second.event])) continue;
+    ++held;
+    smallest = std::min(smallest, P.radius[i] / it->second.fullRadius);
   }
   long long damaged = 0;
   for (const auto& kv : units_) damaged += kv.second.closedEvents > 0 ? 1 : 0;
@@ -476,7 +524,10 @@ nlohmann::json BreakageProcess::results() const {
                      {"energy_added", relaxation},
                      {"work_against_other_contacts", external},
                      {"event_energy", eventEnergy},
-                     {"max_fraction_of_event_energy", worstRelaxation}};
+                     {"max_fraction_of_event_energy", worstRelaxation},
+                     {"budget_fraction", kRelaxationBudget},
+                     {"fragments_held_small", held},
+                     {"held_radius_fraction_min", held > 0 ? nlohmann::json(smallest) : nlohmann::json(nullptr)}};
   return j;
 }
 

@@ -96,6 +96,8 @@ class BreakageProcess {
   };
 
  private:
+  /// The work against this event's growth has reached its energy budget.
+  static bool budgetSpent(const Event& ev);
   void refreshIndex();
   void accumulate();
   struct TemplateCount {

@@ -297,8 +297,9 @@ bool Inserter::insertDue(double t) {
       any = true;
     }
     const double target = in.rateIsMass ? in.rate * elapsed / meanMass : std::floor(in.rate * elapsed + 1e-9);
-    st.deficit = std::max(0LL, static_cast<long long>(target) - st.done);
     if (in.stop > 0 && t >= in.stop) st.finished = true;
+    // A finished insertion (capped, or past its stop) owes nothing.
+    st.deficit = st.finished ? 0 : std::max(0LL, static_cast<long long>(target) - st.done);
   }
   return any;
 }

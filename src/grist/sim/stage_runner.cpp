@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "grist/measure/measurement_set.hpp"
+#include "grist/sim/inserter.hpp"
 #include "grist/sim/output_scheduler.hpp"
 #include "grist/sim/output_writer.hpp"
 #include "grist/sim/simulation.hpp"
@@ -57,9 +58,12 @@ void StageRunner::runAll() {
       const double elapsed = s.time_ - rs.stageStart;
       if (st.kineticEnergyBelow > 0) {
         // Armed once the bed has moved: particles inserted at rest start
-        // below any threshold and must not end the stage at once.
+        // below any threshold and must not end the stage at once. A rate
+        // insertion still behind its schedule (no room yet) means the fill is
+        // not over: a bed that is quiet only because the region is blocked
+        // has not settled.
         if (s.kinetic_ > st.kineticEnergyBelow) rs.armed = true;
-        if (rs.armed && elapsed >= st.minTime && s.kinetic_ < st.kineticEnergyBelow) {
+        if (rs.armed && elapsed >= st.minTime && s.kinetic_ < st.kineticEnergyBelow && s.inserter_->pending() == 0) {
           reason = "kinetic_energy_below";
           break;
         }
