@@ -63,7 +63,7 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
                    rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight bonded_maize_kernel
-                   rice_compression_breakage)
+                   rice_compression_breakage bonded_wheat_kernel)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)
@@ -81,6 +81,7 @@ grist_test(test_motion unit unit/test_motion.cpp)
 grist_test(test_mesh_contact unit unit/test_mesh_contact.cpp)
 grist_test(test_mass_properties unit unit/test_mass_properties.cpp)
 grist_test(test_clump_shapes unit unit/test_clump_shapes.cpp)
+grist_test(test_random_packing unit unit/test_random_packing.cpp)
 grist_test(test_checkpoint_restart verification verification/test_checkpoint_restart.cpp)
 grist_test(test_mesh_walls verification verification/test_mesh_walls.cpp)
 grist_test(test_piston_hertz verification verification/test_piston_hertz.cpp)

@@ -41,6 +41,7 @@ add_library(grist_lib STATIC
   shape/union_octree.cpp
   shape/clump_shape.cpp
   shape/stl_packing.cpp
+  shape/random_packing.cpp
   shape/shape_spec.cpp
   shape/bond_layout.cpp
   io/yaml_reader.cpp

@@ -507,6 +507,12 @@ TEST(ShapeSpec, ErrorsNameTheKey) {
       {head + "    stl: {file: g.stl, spheres: 10, min_radius: 0, fidelity: 1.5}\n", "particles.rice.stl.fidelity",
        "stl:", "in [0, 1]"},
       {head + "    grain_mass: 2e-5\n", "particles.rice", "rice:", "one of the keys spheres"},
+      {head + "    packing: {ellipsoid: [6e-3, 2e-3], sphere_diameter: 5e-4}\n", "particles.rice.packing.ellipsoid",
+       "packing:", "three positive full axes"},
+      {head + "    packing: {ellipsoid: [6e-3, 2e-3, 1e-3], sphere_diameter: 1.2e-3}\n",
+       "particles.rice.packing.sphere_diameter", "packing:", "below the smallest axis"},
+      {head + "    packing: {ellipsoid: [12e-3, 8e-3, 5e-3], sphere_diameter: 2e-4}\n",
+       "particles.rice.packing.sphere_diameter", "packing:", "at most 4000 spheres"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

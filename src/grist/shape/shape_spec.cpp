@@ -7,6 +7,7 @@
 
 #include "grist/core/constants.hpp"
 #include "grist/core/error.hpp"
+#include "grist/shape/random_packing.hpp"
 
 namespace grist {
 
@@ -51,6 +52,10 @@ constexpr long long kMaxAxisymmetricSpheres = 1001;
 constexpr long long kMaxTriaxialSpheres = 101;
 constexpr long long kMaxListSpheres = 200;
 constexpr long long kMaxStlSpheres = 200;
+// A random packing's spheres are disjoint: its mass properties are an exact
+// sum (no octree), so it may have many more (a finely resolved bonded
+// kernel).
+constexpr int kMaxPackingSpheres = 4000;
 
 int oddCount(const YamlReader& node, long long maxCount) {
   const YamlReader c = node.child("spheres");
@@ -152,6 +157,24 @@ void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
   spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
 }
 
+void parsePacking(const YamlReader& p, ClumpTemplateSpec& spec) {
+  p.requireMap("the random packing {ellipsoid: [length, width, height], sphere_diameter, seed}");
+  p.finish({"ellipsoid", "sphere_diameter", "seed"});
+  const YamlReader axes = p.child("ellipsoid");
+  const std::vector<double> a = axes.asNumbers();
+  if (a.size() != 3 || !(a[0] > 0 && a[1] > 0 && a[2] > 0) || !std::isfinite(a[0] + a[1] + a[2]))
+    axes.fail("three positive full axes [length, width, height] in metres", YamlReader::describe(axes.node()));
+  const double d = p.positive("sphere_diameter");
+  const long long seed = p.integer("seed", 1);
+  if (seed < 0) p.child("seed").fail("a whole number >= 0", fmt::format("{}", seed));
+  RandomPackingResult r;
+  spec.shape = build(p, [&] {
+    r = randomEllipsoidPacking(a[0], a[1], a[2], d, static_cast<std::uint64_t>(seed), kMaxPackingSpheres);
+    return r.shape;
+  });
+  spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
+}
+
 }  // namespace
 
 double ClumpTemplateSpec::meanVolume() const {
@@ -162,14 +185,14 @@ double ClumpTemplateSpec::meanVolume() const {
 double ClumpTemplateSpec::derivedDensity() const { return grainMass / meanVolume(); }
 
 ClumpTemplateSpec parseMultisphere(const YamlReader& templ) {
-  static const std::vector<std::string> kKinds = {"spheres", "axisymmetric", "triaxial", "stl"};
+  static const std::vector<std::string> kKinds = {"spheres", "axisymmetric", "triaxial", "stl", "packing"};
   std::vector<std::string> present;
   for (const auto& k : kKinds)
     if (templ.has(k)) present.push_back(k);
   if (present.empty())
-    templ.fail("a multisphere shape: one of the keys spheres, axisymmetric, triaxial, stl", "none of them");
+    templ.fail("a multisphere shape: one of the keys spheres, axisymmetric, triaxial, stl, packing", "none of them");
   if (present.size() > 1)
-    templ.failKey(present[1], "exactly one of spheres, axisymmetric, triaxial, stl",
+    templ.failKey(present[1], "exactly one of spheres, axisymmetric, triaxial, stl, packing",
                   fmt::format("both '{}' and '{}'", present[0], present[1]));
   ClumpTemplateSpec spec;
   const std::string& kind = present[0];
@@ -180,8 +203,10 @@ ClumpTemplateSpec parseMultisphere(const YamlReader& templ) {
     parseAxisymmetric(templ.child("axisymmetric"), spec);
   } else if (kind == "triaxial") {
     parseTriaxial(templ.child("triaxial"), spec);
-  } else {
+  } else if (kind == "stl") {
     parseStl(templ.child("stl"), spec);
+  } else {
+    parsePacking(templ.child("packing"), spec);
   }
   if (templ.has("grain_mass")) {
     spec.densityFromGrainMass = true;
