@@ -2,7 +2,7 @@
 // insertion and reports particle-steps/s overall and over the last 3/4 of the
 // steps (bed mostly settled), peak memory and the final state, as JSON.
 // "particles" are spheres; with multi-sphere grains the body figures follow.
-// Usage: grist_settle_bench SCENARIO [--steps N] [--threads T]
+// Usage: grist_settle_bench SCENARIO [--steps N] [--threads T] [--profile]
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
@@ -19,7 +19,7 @@
 int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // as grist run does; OMP_WAIT_POLICY=active measures spinning
   if (argc < 2) {
-    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T]\n", argv[0]);
+    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile]\n", argv[0]);
     return 2;
   }
   long long steps = 20000;
@@ -28,12 +28,15 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[k + 1]);
     if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
   }
+  bool profile = false;
+  for (int k = 2; k < argc; ++k) profile = profile || !std::strcmp(argv[k], "--profile");
   try {
     grist::Scenario s = grist::loadScenario(argv[1]);
     grist::RunOptions o;
     o.threads = threads;
     o.progress = false;
     o.writeOutput = false;
+    o.profile = profile;
     grist::Simulation sim(std::move(s), o);
     sim.setup();
     using Clock = std::chrono::steady_clock;
@@ -68,6 +71,11 @@ int main(int argc, char** argv) {
     r["contacts_per_particle"] = 2.0 * static_cast<double>(sim.particleContacts()) / n;
     r["wall_contacts"] = sim.wallContacts();
     r["centre_of_mass_height"] = zc / mass;
+    if (profile) {
+      const grist::PhaseTimer& ph = sim.phases();
+      for (std::size_t k = 0; k < grist::kPhaseNames.size(); ++k)
+        r["phase_seconds"][grist::kPhaseNames[k]] = ph.seconds(static_cast<grist::Phase>(k));
+    }
     if (sim.rigidBodies()) {
       // Clumps: body-steps and sphere-steps, contacts per body, mean sphere height.
       const auto& B = sim.bodies();

@@ -2,9 +2,12 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "grist/core/constants.hpp"
 #include "grist/core/error.hpp"
@@ -115,9 +118,21 @@ int check(const std::string& file) {
   return 0;
 }
 
+/// The --profile table: seconds and share per phase, largest first.
+void printPhases(const grist::PhaseTimer& ph) {
+  std::vector<std::pair<double, const char*>> rows;
+  for (std::size_t k = 0; k < grist::kPhaseNames.size(); ++k)
+    rows.emplace_back(ph.seconds(static_cast<grist::Phase>(k)), grist::kPhaseNames[k]);
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  const double total = ph.total();
+  fmt::print("profile: {:.3f} s in the step loop\n", total);
+  for (const auto& [t, name] : rows)
+    if (t > 0) fmt::print("  {:<16} {:9.3f} s  {:5.1f} %\n", name, t, total > 0 ? 100 * t / total : 0.0);
+}
+
 int run(const std::string& file, const std::string& out, const std::optional<std::string>& threadsText, bool quiet,
         const std::string& restart, bool resume, const std::string& command,
-        const std::optional<std::string>& seedText) {
+        const std::optional<std::string>& seedText, bool profile) {
   const grist::ThreadChoice tc = grist::chooseThreads(threadsText ? grist::parseThreadCount(*threadsText) : 0);
   const std::optional<std::uint64_t> seed = seedText ? std::optional(grist::parseSeed(*seedText)) : std::nullopt;
   grist::Scenario s = grist::loadScenario(file);
@@ -129,6 +144,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
   o.outputDirectory = out;
   o.threads = tc.threads;
   o.progress = !quiet;
+  o.profile = profile;
   grist::Simulation sim(std::move(s), o);
   sim.setCommandLine(command);
   std::string from = restart;
@@ -157,6 +173,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
   const std::string dir = sim.run();
   fmt::print("finished: t = {:.6g} s, {} steps, {} particles; results in {}\n", sim.time(), sim.steps(),
              sim.particles().size(), (std::filesystem::path(dir) / "results.json").string());
+  if (profile) printPhases(sim.phases());
   if (plots) grist::plotAfterRun(dir);  // a failure warns; the results stand, exit 0
   return 0;
 }
@@ -175,6 +192,8 @@ int main(int argc, char** argv) {
   // Checked by parseThreadCount (a plain message, exit 2), not by CLI11.
   runCmd->add_option("--threads", threads, "OpenMP threads (default: the cores not busy by the load average)");
   runCmd->add_flag("--quiet", quiet, "no progress line");
+  bool profile = false;
+  runCmd->add_flag("--profile", profile, "time the phases of the step loop (results.json performance.phases)");
   std::string restart;
   bool resume = false;
   auto* restartOpt = runCmd->add_option("--restart", restart, "continue from this checkpoint file");
@@ -247,7 +266,7 @@ int main(int argc, char** argv) {
                                 threadsText, quiet, *restartOpt || *resumeOpt, argv[0]});
     std::string command;
     for (int k = 0; k < argc; ++k) command += (k ? " " : "") + std::string(argv[k]);
-    return run(file, out, threadsText, quiet, restart, resume, command, given("--seed", seedText));
+    return run(file, out, threadsText, quiet, restart, resume, command, given("--seed", seedText), profile);
   } catch (const grist::Error& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;

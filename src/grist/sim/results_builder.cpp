@@ -75,6 +75,18 @@ nlohmann::json buildResults(Simulation& sim, const RunSegment& segment) {
       {"first_step", segment.firstStep},
       {"particle_steps_per_second",
        w > 0 ? static_cast<double>(sim.particles().size()) * static_cast<double>(segmentSteps) / w : 0.0}};
+  if (sim.phases().enabled()) {
+    // Seconds and share of the profiled time per phase (sim/phase_timer.hpp).
+    const PhaseTimer& ph = sim.phases();
+    const double total = ph.total();
+    nlohmann::json phases = nlohmann::json::object();
+    for (std::size_t k = 0; k < kPhaseNames.size(); ++k) {
+      const double t = ph.seconds(static_cast<Phase>(k));
+      phases[kPhaseNames[k]] = {{"seconds", t}, {"fraction", total > 0 ? t / total : 0.0}};
+    }
+    results["performance"]["phases"] = phases;
+    results["performance"]["profiled_seconds"] = total;
+  }
   if (!sim.derived().warnings.empty()) results["warnings"] = sim.derived().warnings;
   if (!sim.resumedFrom().empty()) results["resumed_from"] = sim.resumedFrom();
   return results;

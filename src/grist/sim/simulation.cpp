@@ -51,6 +51,7 @@ Simulation::Simulation(Scenario scenario, RunOptions options)
     : scenario_(std::move(scenario)), options_(std::move(options)) {
   if (options_.threads > 0) omp_set_num_threads(options_.threads);
   if (options_.parallelThreshold >= 0) parallelThreshold() = static_cast<std::size_t>(options_.parallelThreshold);
+  phases_.enable(options_.profile);
 }
 
 Simulation::~Simulation() = default;
@@ -453,11 +454,14 @@ void Simulation::secondHalf() {
 
 void Simulation::computeForces(bool advanceBonds) {
   wallNarrowPhase();
+  phases_.lap(Phase::WallContacts);
   forceKernel_(*this);
+  phases_.lap(Phase::ContactForces);
   // After the pair pass, into the same per-particle sums; a failed bond's
   // pair joins the neighbour list at the next step's rebuild.
   if (advanceBonds && !bonds_.empty() && bonds_.apply(particles_, scenario_.templates, dt_, time_ + dt_) > 0)
     needRebuild_ = true;
+  if (!bonds_.empty()) phases_.lap(Phase::Bonds);
 }
 
 void Simulation::indexBonds() {
@@ -468,9 +472,14 @@ void Simulation::indexBonds() {
 
 void Simulation::step() {
   if (!setupDone_) setup();
-  if (breakage_) breakage_->beforeStep();
+  phases_.begin();
+  if (breakage_) {
+    breakage_->beforeStep();
+    phases_.lap(Phase::Breakage);
+  }
   if (rigid_) firstHalfRigid();
   else firstHalf();
+  phases_.lap(Phase::Integration);
   if (movingWalls_) {
     driveWallsFirstHalf();
     moveWalls(time_ + dt_);
@@ -483,21 +492,34 @@ void Simulation::step() {
           break;
         }
     }
+    phases_.lap(Phase::WallMotion);
   }
   if (inserter_->insertDue(time_ + dt_)) needRebuild_ = true;
-  if (needRebuild_) rebuild();
+  phases_.lap(Phase::Insertion);
+  if (needRebuild_) {
+    rebuild();
+    phases_.lap(Phase::NeighborBuild);
+  }
   computeForces();
   accountWalls();
+  phases_.lap(Phase::WallAccounting);
   if (rigid_) {
     reduceToBodies();
     secondHalfRigid();
   } else {
     secondHalf();
   }
-  if (movingWalls_) driveWallsSecondHalf();
+  phases_.lap(Phase::Integration);
+  if (movingWalls_) {
+    driveWallsSecondHalf();
+    phases_.lap(Phase::WallMotion);
+  }
   time_ += dt_;
   ++steps_;
-  if (breakage_) breakage_->afterStep();
+  if (breakage_) {
+    breakage_->afterStep();
+    phases_.lap(Phase::Breakage);
+  }
 }
 
 std::size_t Simulation::particleContacts() const {

@@ -17,6 +17,7 @@
 #include "grist/sim/bond_store.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/force_loops.hpp"
+#include "grist/sim/phase_timer.hpp"
 #include "grist/sim/run_estimate.hpp"
 #include "grist/sim/wall_state.hpp"
 
@@ -82,6 +83,7 @@ struct RunOptions {
   bool writeOutput = true;
   /// Fewest items for which a loop forks threads (grist/core/parallel.hpp); < 0 keeps the default.
   long long parallelThreshold = -1;
+  bool profile = false;  ///< time the phases of the step loop (sim/phase_timer.hpp)
 };
 
 /// Where a run stands between steps: which stage, since when, output and
@@ -189,6 +191,8 @@ class Simulation {
   double removedMass() const { return removedMass_; }
   /// Breakage by replacement (sim/breakage_process.hpp), or nullptr when no template breaks.
   const BreakageProcess* breakage() const { return breakage_.get(); }
+  /// Wall time per phase of the step loop, with RunOptions::profile.
+  const PhaseTimer& phases() const { return phases_; }
   /// Index of the particle with this id, or -1.
   long long indexOf(std::int64_t id) const;
   const Vec3& domainMin() const { return domainLo_; }
@@ -285,6 +289,7 @@ class Simulation {
 
   Scenario scenario_;
   RunOptions options_;
+  PhaseTimer phases_;
   DerivedNumbers derived_;
   ParticleStore particles_;
   BodyStore bodies_;

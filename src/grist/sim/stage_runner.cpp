@@ -71,6 +71,7 @@ void StageRunner::runAll() {
       if (st.duration > 0 && elapsed >= st.duration - 0.5 * s.dt_) { reason = "duration"; break; }
       if (st.maxTime > 0 && elapsed >= st.maxTime - 0.5 * s.dt_) { reason = "max_time"; break; }
       output_.maybeCheckpoint();
+      s.phases_.end(Phase::Output);
       if (stopRequested()) stop();
       if (progress_) {
         const auto now = Clock::now();
