@@ -21,6 +21,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# Derivative-free optimisers for grist calibrate (Debian libnlopt-cxx-dev).
+# Debian ships two configs named NLopt (cmake/nlopt for the C library,
+# cmake/nlopt_cxx for NLopt::nlopt_cxx); ask for the C++ one first.
+find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
+if(NOT TARGET NLopt::nlopt_cxx)
+  message(FATAL_ERROR "NLopt at ${NLopt_DIR} has no NLopt::nlopt_cxx target; install libnlopt-cxx-dev (scripts/setup.sh)")
+endif()
 
 add_library(grist_warnings INTERFACE)
 target_compile_options(grist_warnings INTERFACE -Wall -Wextra -Wpedantic)

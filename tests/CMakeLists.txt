@@ -177,3 +177,6 @@ grist_test(test_measure_null_reasons verification verification/test_measure_null
 # Bonded-sphere grains (seed 002; issue 12 verification item 3).
 grist_test(test_bonds verification verification/test_bonds.cpp)
 grist_test(test_parallel_bond unit unit/test_parallel_bond.cpp)
+# Calibration methods as a library (issue 13): optimisers, the GP surrogate,
+# the Bayesian posterior, all against closed-form "simulators".
+grist_test(test_optimise unit unit/test_optimise.cpp)

@@ -92,6 +92,11 @@ add_library(grist_lib STATIC
   measure/product_size.cpp
   sim/contact_records.cpp
   sim/repeat_summary.cpp
+  # calibrate: optimisers and the Bayesian surrogate posterior (issue 13)
+  calibrate/batch_measure.cpp
+  calibrate/optimise.cpp
+  calibrate/gaussian_process.cpp
+  calibrate/bayesian.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -104,5 +109,5 @@ set_source_files_properties(sim/run_record.cpp PROPERTIES COMPILE_DEFINITIONS
 target_include_directories(grist_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(grist_lib
   PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-  PRIVATE grist_warnings Eigen3::Eigen)
+  PRIVATE grist_warnings Eigen3::Eigen NLopt::nlopt_cxx)
 target_compile_options(grist_lib PRIVATE ${GRIST_OPT_FLAGS})
