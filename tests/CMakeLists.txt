@@ -180,3 +180,4 @@ grist_test(test_parallel_bond unit unit/test_parallel_bond.cpp)
 # Calibration methods as a library (issue 13): optimisers, the GP surrogate,
 # the Bayesian posterior, all against closed-form "simulators".
 grist_test(test_optimise unit unit/test_optimise.cpp)
+grist_test(test_gaussian_process unit unit/test_gaussian_process.cpp)

@@ -1,0 +1,1 @@
+// bayesian: below
