@@ -181,3 +181,4 @@ grist_test(test_parallel_bond unit unit/test_parallel_bond.cpp)
 # the Bayesian posterior, all against closed-form "simulators".
 grist_test(test_optimise unit unit/test_optimise.cpp)
 grist_test(test_gaussian_process unit unit/test_gaussian_process.cpp)
+grist_test(test_bayesian unit unit/test_bayesian.cpp)
