@@ -25,6 +25,11 @@ struct RepeatRequest {
 /// grist::Interrupted on SIGINT/SIGTERM (forwarded to the runs).
 int runRepeats(const RepeatRequest& request);
 
+/// A whole-number option in [lo, hi] (digits only, so "2.5", "-1", " 2" are
+/// refused as typed), else grist::Error naming the option and `expected`.
+long long parseWhole(const std::string& text, const char* key, long long lo, long long hi,
+                     const std::string& expected);
+
 /// A --seed value: a whole number from 0 to 2^64 - 1, else grist::Error.
 std::uint64_t parseSeed(const std::string& text);
 

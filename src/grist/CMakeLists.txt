@@ -54,6 +54,7 @@ add_library(grist_lib STATIC
   io/atomic_file.cpp
   io/append_file.cpp
   io/folder_lock.cpp
+  io/process_pool.cpp
   io/csv_table.cpp
   io/pvd_writer.cpp
   io/vtk_writer.cpp
@@ -92,6 +93,9 @@ add_library(grist_lib STATIC
   measure/product_size.cpp
   sim/contact_records.cpp
   sim/repeat_summary.cpp
+  calibrate/designs.cpp
+  calibrate/response_surface.cpp
+  calibrate/objective.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
