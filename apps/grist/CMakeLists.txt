@@ -1,6 +1,6 @@
 include(GNUInstallDirs)
 
-add_executable(grist main.cpp repeat_command.cpp plot_command.cpp fit_command.cpp)
+add_executable(grist main.cpp repeat_command.cpp plot_command.cpp fit_command.cpp calibrate_command.cpp)
 target_link_libraries(grist PRIVATE grist_lib CLI11::CLI11 grist_warnings)
 target_compile_options(grist PRIVATE ${GRIST_OPT_FLAGS})
 

@@ -16,6 +16,7 @@
 #include "repeat_command.hpp"
 #include "plot_command.hpp"
 #include "fit_command.hpp"
+#include "calibrate_command.hpp"
 
 namespace {
 
@@ -211,6 +212,15 @@ int main(int argc, char** argv) {
   CLI::App* fitT10 = fitCmd->add_subcommand("t10", "drop-weight t10 against specific energy: A and b");
   fitT10->add_option("tests", t10File, "CSV: energy,t10 (J/kg, fraction)")->required();
   fitT10->add_option("--out", t10Out, "output folder (default: <tests>_fit next to the CSV)");
+  grist::CalibrateRequest cal;
+  std::string calJobs, calThreads;
+  CLI::App* calCmd = app.add_subcommand("calibrate", "run a calibration study over a base scenario (docs/calibrate.md)");
+  calCmd->add_option("study", cal.file, "study YAML file")->required();
+  calCmd->add_option("--out", cal.out, "study folder (overrides the study's output)");
+  calCmd->add_option("--jobs", calJobs, "runs at a time, as processes (default 1)");
+  calCmd->add_option("--threads", calThreads, "OpenMP threads of each run (default 1)");
+  calCmd->add_flag("--resume", cal.resume, "continue the study in the folder, without redoing finished runs");
+  calCmd->add_flag("--quiet", cal.quiet, "no progress lines");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -219,6 +229,14 @@ int main(int argc, char** argv) {
   }
   try {
     if (*checkCmd) return check(file);
+    if (*calCmd) {
+      if (calCmd->count("--out") > 0 && cal.out.empty())
+        throw grist::Error(grist::SourceLocation{"command line", 0, "--out"}, "a folder name", "an empty string");
+      if (calCmd->count("--jobs") > 0) cal.jobs = calJobs;
+      if (calCmd->count("--threads") > 0) cal.threads = calThreads;
+      cal.argv0 = argv[0];
+      return grist::runCalibrate(cal);
+    }
     if (*plotCmd) return grist::runPlotCommand(file);
     if (*fitT10) return grist::runFitT10(t10File, t10Out);
     if (*fitBreak) {

@@ -96,6 +96,11 @@ add_library(grist_lib STATIC
   calibrate/designs.cpp
   calibrate/response_surface.cpp
   calibrate/objective.cpp
+  calibrate/parameter_path.cpp
+  calibrate/study_spec.cpp
+  calibrate/study_store.cpp
+  calibrate/study_runner.cpp
+  calibrate/study_analysis.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -1,0 +1,56 @@
+#include "calibrate_command.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "grist/calibrate/study_analysis.hpp"
+#include "grist/calibrate/study_runner.hpp"
+#include "grist/calibrate/study_spec.hpp"
+#include "grist/calibrate/study_store.hpp"
+#include "grist/core/error.hpp"
+#include "grist/core/thread_policy.hpp"
+#include "grist/io/atomic_file.hpp"
+#include "repeat_command.hpp"
+
+namespace grist {
+
+namespace fs = std::filesystem;
+
+int runCalibrate(const CalibrateRequest& r) {
+  using namespace grist::calibrate;
+  int jobs = 1;
+  if (r.jobs) jobs = static_cast<int>(parseWhole(*r.jobs, "--jobs", 1, 1000000, "a whole number of processes, 1 or more"));
+  const std::string threads = r.threads ? std::to_string(parseThreadCount(*r.threads)) : std::string("1");
+  const StudySpec spec = loadStudy(r.file);
+  if (!spec.method.isDesign())
+    throw Error(SourceLocation{spec.file, 0, "method.type"},
+                "grid, latin_hypercube, sobol, box_behnken or central_composite",
+                fmt::format("'{}', which is not available in this build yet", spec.method.type));
+  const fs::path dir = !r.out.empty()          ? fs::path(r.out)
+                       : !spec.output.empty()  ? fs::path(spec.output)
+                                               : fs::path("out") / fs::path(spec.file).stem();
+  const std::vector<UnitPoint> points = spec.designPoints();
+  StudyStore store(dir, spec, r.resume);
+  fs::remove(dir / "calibration.json");  // an old analysis must not outlive an unfinished study
+  fs::remove(dir / "response_surfaces.csv");
+  if (!r.quiet)
+    std::fprintf(stderr, "calibrate: %s, %zu points x %d repeats = %zu runs, %d at a time, into %s\n",
+                 spec.method.type.c_str(), points.size(), spec.repeats, points.size() * spec.repeats, jobs,
+                 dir.string().c_str());
+  StudyRunner runner(spec, store, {jobs, threads, r.quiet, r.argv0});
+  const std::vector<std::vector<double>> measured = runner.measure(points);
+  const StudyResults res = analyseStudy(spec, points, measured);
+  writeFileAtomic(dir / "response_surfaces.csv", res.surfacesCsv);
+  writeFileAtomic(dir / "calibration.json", res.calibration.dump(2) + "\n");
+  std::printf("finished: %d runs (%d from an earlier call), %zu points; results in %s\n",
+              runner.runsStarted() + runner.runsReused(), runner.runsReused(), points.size(),
+              (dir / "calibration.json").string().c_str());
+  const auto& best = res.calibration["best_point"];
+  if (best.is_object()) std::printf("best point: %d, objective %s\n", best["point"].get<int>(), best["objective"].dump().c_str());
+  return 0;
+}
+
+}  // namespace grist
