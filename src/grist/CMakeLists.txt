@@ -55,6 +55,7 @@ add_library(grist_lib STATIC
   io/atomic_file.cpp
   io/append_file.cpp
   io/folder_lock.cpp
+  io/process_pool.cpp
   io/csv_table.cpp
   io/pvd_writer.cpp
   io/vtk_writer.cpp
@@ -93,11 +94,19 @@ add_library(grist_lib STATIC
   measure/product_size.cpp
   sim/contact_records.cpp
   sim/repeat_summary.cpp
-  # calibrate: optimisers and the Bayesian surrogate posterior (issue 13)
+  # calibrate: studies, designs, response surfaces, optimisers and the Bayesian surrogate posterior (issue 13)
   calibrate/batch_measure.cpp
   calibrate/optimise.cpp
   calibrate/gaussian_process.cpp
   calibrate/bayesian.cpp
+  calibrate/designs.cpp
+  calibrate/response_surface.cpp
+  calibrate/objective.cpp
+  calibrate/parameter_path.cpp
+  calibrate/study_spec.cpp
+  calibrate/study_store.cpp
+  calibrate/study_runner.cpp
+  calibrate/study_analysis.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
