@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "grist/calibrate/study_analysis.hpp"
+#include "grist/calibrate/study_methods.hpp"
 #include "grist/calibrate/study_runner.hpp"
 #include "grist/calibrate/study_spec.hpp"
 #include "grist/calibrate/study_store.hpp"
@@ -25,24 +26,34 @@ int runCalibrate(const CalibrateRequest& r) {
   if (r.jobs) jobs = static_cast<int>(parseWhole(*r.jobs, "--jobs", 1, 1000000, "a whole number of processes, 1 or more"));
   const std::string threads = r.threads ? std::to_string(parseThreadCount(*r.threads)) : std::string("1");
   const StudySpec spec = loadStudy(r.file);
-  if (!spec.method.isDesign())
-    throw Error(SourceLocation{spec.file, 0, "method.type"},
-                "grid, latin_hypercube, sobol, box_behnken or central_composite",
-                fmt::format("'{}', which is not available in this build yet", spec.method.type));
   const fs::path dir = !r.out.empty()          ? fs::path(r.out)
                        : !spec.output.empty()  ? fs::path(spec.output)
                                                : fs::path("out") / fs::path(spec.file).stem();
-  const std::vector<UnitPoint> points = spec.designPoints();
   StudyStore store(dir, spec, r.resume);
   fs::remove(dir / "calibration.json");  // an old analysis must not outlive an unfinished study
   fs::remove(dir / "response_surfaces.csv");
-  if (!r.quiet)
-    std::fprintf(stderr, "calibrate: %s, %zu points x %d repeats = %zu runs, %d at a time, into %s\n",
-                 spec.method.type.c_str(), points.size(), spec.repeats, points.size() * spec.repeats, jobs,
-                 dir.string().c_str());
   StudyRunner runner(spec, store, {jobs, threads, r.quiet, r.argv0});
-  const std::vector<std::vector<double>> measured = runner.measure(points);
-  const StudyResults res = analyseStudy(spec, points, measured);
+  std::vector<UnitPoint> points;
+  std::vector<std::vector<double>> measured;
+  nlohmann::json section;
+  if (spec.method.isDesign()) {
+    points = spec.designPoints();
+    if (!r.quiet)
+      std::fprintf(stderr, "calibrate: %s, %zu points x %d repeats = %zu runs, %d at a time, into %s\n",
+                   spec.method.type.c_str(), points.size(), spec.repeats, points.size() * spec.repeats, jobs,
+                   dir.string().c_str());
+    measured = runner.measure(points);
+  } else {
+    if (!r.quiet)
+      std::fprintf(stderr, "calibrate: %s, %d repeats a point, %d at a time, into %s\n", spec.method.type.c_str(),
+                   spec.repeats, jobs, dir.string().c_str());
+    MethodOutcome m = spec.method.type == "optimise" ? runOptimiseMethod(spec, runner) : runBayesianMethod(spec, runner);
+    points = std::move(m.points);
+    measured = std::move(m.measured);
+    section = std::move(m.section);
+  }
+  StudyResults res = analyseStudy(spec, points, measured);
+  if (!section.is_null()) res.calibration[spec.method.type] = section;
   writeFileAtomic(dir / "response_surfaces.csv", res.surfacesCsv);
   writeFileAtomic(dir / "calibration.json", res.calibration.dump(2) + "\n");
   std::printf("finished: %d runs (%d from an earlier call), %zu points; results in %s\n",

@@ -107,6 +107,7 @@ add_library(grist_lib STATIC
   calibrate/study_store.cpp
   calibrate/study_runner.cpp
   calibrate/study_analysis.cpp
+  calibrate/study_methods.cpp
 )
 # run.json names the version and the commit at configure time (docs/output.md).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -4,7 +4,8 @@
 # Hertz-Mindlin damping is set from the input restitution) and puts the
 # surrogate optimum at the lab value 0.6; --jobs 1 and --jobs 2 give the
 # same files; a study cut short and resumed gives runs.csv byte for byte
-# and reruns only what was missing; bad input exits 2 before any run.
+# and reruns only what was missing; the optimise and bayesian methods find
+# the lab value and the analytic posterior; bad input exits 2 before any run.
 set -u
 grist=$(realpath "${1:?usage: calibrate.sh path/to/grist examples/studies}")
 studies=$(realpath "${2:?}")
@@ -44,6 +45,50 @@ cmp one/calibration.json part/calibration.json || fail "resumed calibration.json
 grep -q '5 runs (3 from an earlier call)' part.log || fail "resume reran finished runs: $(cat part.log)"
 [[ $(grep -c 'finished, ' part.log) == 2 ]] || fail "resume ran other than the 2 missing runs: $(cat part.log)"
 [[ $(stat -c %Y.%s part/runs/p0000_r00/results.json) == "$before" ]] || fail "a finished run was rewritten"
+
+# optimise (BOBYQA): the restitution whose drop measures 0.6. The measured
+# value equals the input within the step's error (verification), so the
+# optimum is 0.6 within 0.01 and its measured value meets the target far
+# inside the lab uncertainty; a study cut after four runs resumes along the
+# same path without rerunning them.
+opt=$studies/restitution_optimise.yaml
+"$grist" calibrate "$opt" --out opt --quiet > opt.log 2>&1 || fail "optimise: $(cat opt.log)"
+python3 - opt <<'PY' || fail "optimise does not find the lab value"
+import json, sys
+o = json.load(open(sys.argv[1] + "/calibration.json"))["optimise"]
+e = o["best"]["parameters"]["interactions[glass,glass].restitution"]
+assert abs(e - 0.6) < 0.01, e
+assert abs(o["best"]["measured"]["bounce"] - 0.6) < 0.002, o["best"]
+assert o["runs_used"] <= 15 and o["stopped_by"] in ("xtol_rel", "ftol_abs"), o
+assert len(o["history"]) == o["runs_used"], o
+PY
+cp -r opt optpart
+head -n 5 opt/runs.csv > optpart/runs.csv
+n=$(($(wc -l < opt/runs.csv) - 1))
+for d in optpart/runs/p*; do k=${d##*/p}; k=$((10#${k%%_*})); ((k >= 4)) && rm -rf "$d"; done
+rm -f optpart/calibration.json
+"$grist" calibrate "$opt" --out optpart --resume > optpart.log 2>&1 || fail "optimise --resume: $(cat optpart.log)"
+cmp opt/runs.csv optpart/runs.csv || fail "resumed optimise runs.csv differs"
+cmp opt/calibration.json optpart/calibration.json || fail "resumed optimise calibration.json differs"
+grep -q "$n runs (4 from an earlier call)" optpart.log || fail "optimise resume reran runs: $(cat optpart.log)"
+
+# bayesian on restitution and friction, one target: the posterior of the
+# restitution is the lab value's Gaussian (mean 0.6 within 0.01, sd 0.02
+# within 20 %), and the friction, which a straight drop does not feel,
+# keeps its uniform prior (sd 0.8 / sqrt(12) = 0.231 within 15 %).
+bay=$studies/restitution_bayesian.yaml
+"$grist" calibrate "$bay" --out bay --jobs 2 --quiet > bay.log 2>&1 || fail "bayesian: $(cat bay.log)"
+python3 - bay <<'PY' || fail "bayesian posterior is not the analytic one"
+import json, math, sys
+b = json.load(open(sys.argv[1] + "/calibration.json"))["bayesian"]
+e = b["posterior"]["interactions[glass,glass].restitution"]
+mu = b["posterior"]["interactions[glass,glass].static_friction"]
+assert abs(e["mean"] - 0.6) < 0.01, e
+assert abs(e["sd"] / 0.02 - 1) < 0.2, e
+assert abs(mu["sd"] / (0.8 / math.sqrt(12)) - 1) < 0.15, mu
+assert mu["upper_95"] - mu["lower_95"] > 0.7, mu
+assert len(b["sample"]) == 1000 and b["points"] <= 22, b["points"]
+PY
 
 expect_bad() {  # $1 = name, $2 = expected text in the message, rest: arguments
   local name=$1 text=$2; shift 2
@@ -86,9 +131,15 @@ repeet: 2"
 bad refused "the scenario is refused" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 1.5}]
 $T
 $M"
-bad optimise "not available in this build yet" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
+bad optimise "bobyqa" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
 $T
 method: {type: optimise, algorithm: LN_BOBYQA}"
+bad start "within its range" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
+$T
+method: {type: optimise, start: [0.95]}"
+bad maxpoints "at least initial_points" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
+$T
+method: {type: bayesian, initial_points: 12, max_points: 8}"
 bad bbk "box_behnken with 3 to 7 parameters" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
 $T
 method: {type: box_behnken}"

@@ -3,13 +3,13 @@
 #pragma once
 #include <vector>
 
+#include "grist/calibrate/batch_measure.hpp"
+
 namespace grist::calibrate {
 
 /// A target as the objective sees it: the lab value, its uncertainty (> 0)
-/// and its weight (> 0).
-struct LabValue {
-  double value = 0, uncertainty = 1, weight = 1;
-};
+/// and its weight (> 0); the optimisers' Target.
+using LabValue = Target;
 
 enum class ObjectiveKind { WeightedSquares, Multiplicative };
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,16 @@ double StudyParameter::valueAt(double u) const {
   if (u <= 0) return min;
   if (u >= 1) return max;
   return log ? min * std::pow(max / min, u) : min + u * (max - min);
+}
+
+UnitPoint StudySpec::unitOf(const std::vector<double>& v) const {
+  UnitPoint u;
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const StudyParameter& p = parameters[i];
+    const double t = p.log ? std::log(v[i] / p.min) / std::log(p.max / p.min) : (v[i] - p.min) / (p.max - p.min);
+    u.push_back(std::clamp(t, 0.0, 1.0));
+  }
+  return u;
 }
 
 std::vector<double> StudySpec::values(const UnitPoint& u) const {
@@ -114,8 +125,49 @@ void parseMethod(const YamlReader& m, StudySpec& s) {
     me.alpha = m.choice("alpha", {"face", "rotatable"}, "face");
     me.centrePoints = wholeIn(m, "center_points", 0, 100, 1);
     m.finish();
+  } else if (me.type == "optimise") {
+    me.algorithm = m.choice("algorithm", {"bobyqa", "nelder_mead", "global"}, "bobyqa");
+    me.maxRuns = wholeIn(m, "max_runs", 1, 1000000, 100);
+    me.xtolRel = m.nonNegative("xtol_rel", 1e-4);
+    me.ftolAbs = m.nonNegative("ftol_abs", 1e-6);
+    me.seed = s.baseSeed;
+    if (m.has("seed")) {
+      const long long v = m.integer("seed");
+      if (v < 0) m.failKey("seed", "a whole number 0 or more", fmt::format("{}", v));
+      me.seed = static_cast<std::uint64_t>(v);
+    }
+    if (m.has("start")) {
+      const YamlReader st = m.child("start");
+      me.start = st.asNumbers();
+      if (me.start.size() != s.parameters.size())
+        st.fail(fmt::format("one start value per parameter ({})", s.parameters.size()),
+                fmt::format("{} values", me.start.size()));
+      for (std::size_t i = 0; i < me.start.size(); ++i) {
+        const StudyParameter& p = s.parameters[i];
+        if (!(me.start[i] >= p.min && me.start[i] <= p.max))
+          st.item(i).fail(fmt::format("a value of {} within its range [{}, {}]", p.path, p.min, p.max),
+                          fmt::format("{}", me.start[i]));
+      }
+    }
+    m.finish();
+  } else {  // bayesian
+    const int k2 = std::max(2, 5 * k);
+    me.initialPoints = wholeIn(m, "initial_points", 2, 100000, std::max(12, k2));
+    me.batch = wholeIn(m, "batch", 1, 100000, 4);
+    me.maxPoints = wholeIn(m, "max_points", 1, 1000000, std::max(40, me.initialPoints));
+    if (me.maxPoints < me.initialPoints)
+      m.failKey("max_points", fmt::format("at least initial_points ({})", me.initialPoints),
+                fmt::format("{}", me.maxPoints));
+    me.tolerance = m.positive("tolerance", 0.01);
+    me.posteriorSamples = wholeIn(m, "posterior_samples", 100, 1000000, 2000);
+    me.seed = s.baseSeed;
+    if (m.has("seed")) {
+      const long long v = m.integer("seed");
+      if (v < 0) m.failKey("seed", "a whole number 0 or more", fmt::format("{}", v));
+      me.seed = static_cast<std::uint64_t>(v);
+    }
+    m.finish();
   }
-  // optimise and bayesian: their keys are read where they are run.
 }
 
 }  // namespace

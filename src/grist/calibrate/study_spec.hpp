@@ -42,6 +42,14 @@ struct StudyMethod {
   std::uint64_t seed = 0;    ///< latin_hypercube (default: the base scenario's seed)
   std::string alpha = "face";///< central_composite: face | rotatable
   int centrePoints = 0;      ///< box_behnken (default 3), central_composite (default 1)
+  // optimise (docs/calibrate_methods.md)
+  std::string algorithm = "bobyqa";  ///< bobyqa | nelder_mead | global
+  int maxRuns = 100;
+  double xtolRel = 1e-4, ftolAbs = 1e-6;
+  std::vector<double> start;         ///< in the parameters' own units; empty: the centre of the ranges
+  // bayesian
+  int initialPoints = 12, batch = 4, maxPoints = 40, posteriorSamples = 2000;
+  double tolerance = 0.01;
   bool isDesign() const { return type != "optimise" && type != "bayesian"; }
 };
 
@@ -61,6 +69,8 @@ struct StudySpec {
 
   /// The design's points in the unit cube (design methods only).
   std::vector<UnitPoint> designPoints() const;
+  /// The unit coordinates of parameter values (the inverse of values()).
+  UnitPoint unitOf(const std::vector<double>& values) const;
   /// The parameter values of a unit point.
   std::vector<double> values(const UnitPoint& u) const;
   /// The scenario of a point (base with the values set; output.plots off),
