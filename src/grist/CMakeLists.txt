@@ -12,6 +12,7 @@ add_library(grist_lib STATIC
   geometry/motion.cpp
   geometry/stl_reader.cpp
   geometry/mesh_contact.cpp
+  geometry/triangle_tree.cpp
   geometry/rigs.cpp
   neighbor/cell_grid.cpp
   neighbor/neighbor_list.cpp
@@ -40,6 +41,7 @@ add_library(grist_lib STATIC
   shape/mass_properties.cpp
   shape/union_octree.cpp
   shape/clump_shape.cpp
+  shape/mesh_voxels.cpp
   shape/stl_packing.cpp
   shape/random_packing.cpp
   shape/shape_spec.cpp

@@ -513,6 +513,10 @@ TEST(ShapeSpec, ErrorsNameTheKey) {
        "particles.rice.packing.sphere_diameter", "packing:", "below the smallest axis"},
       {head + "    packing: {ellipsoid: [12e-3, 8e-3, 5e-3], sphere_diameter: 2e-4}\n",
        "particles.rice.packing.sphere_diameter", "packing:", "at most 4000 spheres"},
+      {head + "    packing: {ellipsoid: [12e-3, 8e-3, 5e-3], stl: {file: g.stl}, sphere_diameter: 1e-3}\n",
+       "particles.rice.packing", "packing:", "exactly one of"},
+      {head + "    packing: {stl: {file: no_such_grain.stl}, sphere_diameter: 1e-3}\n",
+       "particles.rice.packing.stl.file", "packing:", "a readable, valid STL file"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.yaml);

@@ -1,4 +1,5 @@
-// A dense random packing of equal spheres inside an ellipsoid: the sphere
+// A dense random packing of equal spheres inside an ellipsoid or a closed
+// triangle surface: the sphere
 // layout of a bonded grain (seed 002 builds its maize, wheat and barley
 // kernels as agglomerates of equal spheres joined by bonds) when the user
 // gives the grain's size and the sphere size rather than a sphere list.
@@ -45,5 +46,13 @@ struct RandomPackingResult {
 /// packing would exceed `maxSpheres`.
 RandomPackingResult randomEllipsoidPacking(double length, double width, double height, double sphereDiameter,
                                            std::uint64_t seed, int maxSpheres);
+
+/// The same inside a closed triangle surface (an STL grain): inside by ray
+/// parity on a voxel grid of r/2 cells, distance and nearest point by a
+/// bounding volume hierarchy; a centre that leaves is moved r behind its
+/// nearest surface point. Errors (key set) for an open surface, a sphere that
+/// fits nowhere, or too many spheres.
+RandomPackingResult randomMeshPacking(const TriangleMesh& mesh, double sphereDiameter, std::uint64_t seed,
+                                      int maxSpheres);
 
 }  // namespace grist

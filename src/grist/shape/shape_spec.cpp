@@ -127,12 +127,26 @@ void parseTriaxial(const YamlReader& t, ClumpTemplateSpec& spec) {
   spec.size = length;
 }
 
-void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
-  s.requireMap("the STL grain {file, scale, spheres, min_radius, fidelity}");
-  s.finish({"file", "scale", "spheres", "min_radius", "fidelity"});
+/// The STL surface of a `file` (relative to the scenario) and `scale` key pair.
+TriangleMesh readStlKeys(const YamlReader& s) {
   std::filesystem::path path = s.string("file");
   if (path.is_relative()) path = std::filesystem::path(s.file()).parent_path() / path;
   const double scale = s.positive("scale", 1.0);
+  // Only a regular file: a device (/dev/zero) or a FIFO would be read without end.
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
+    s.child("file").fail("a regular STL file", fmt::format("'{}', which is not a regular file", path.string()));
+  try {
+    return readStl(path.string(), scale);
+  } catch (const Error& e) {
+    throw Error(s.locationOf("file"), "a readable, valid STL file", e.what());
+  }
+}
+
+void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
+  s.requireMap("the STL grain {file, scale, spheres, min_radius, fidelity}");
+  s.finish({"file", "scale", "spheres", "min_radius", "fidelity"});
   const YamlReader countNode = s.child("spheres");
   const long long count = countNode.asInteger();
   if (count < 1 || count > kMaxStlSpheres)
@@ -142,36 +156,36 @@ void parseStl(const YamlReader& s, ClumpTemplateSpec& spec) {
   if (!(minRadius >= 0)) minNode.fail("a minimum sphere radius >= 0 in metres", num(minRadius));
   const double fidelity = s.number("fidelity", 0.5);
   if (!(fidelity >= 0 && fidelity <= 1)) s.child("fidelity").fail("a fidelity in [0, 1]", num(fidelity));
-  // Only a regular file: a device (/dev/zero) or a FIFO would be read without end.
-  std::error_code ec;
-  const auto st = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st))
-    s.child("file").fail("a regular STL file", fmt::format("'{}', which is not a regular file", path.string()));
-  TriangleMesh mesh;
-  try {
-    mesh = readStl(path.string(), scale);
-  } catch (const Error& e) {
-    throw Error(s.locationOf("file"), "a readable, valid STL file", e.what());
-  }
+  const TriangleMesh mesh = readStlKeys(s);
   spec.shape = build(s, [&] { return stlClump(mesh, static_cast<int>(count), minRadius, fidelity); });
   spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
 }
 
 void parsePacking(const YamlReader& p, ClumpTemplateSpec& spec) {
-  p.requireMap("the random packing {ellipsoid: [length, width, height], sphere_diameter, seed}");
-  p.finish({"ellipsoid", "sphere_diameter", "seed"});
-  const YamlReader axes = p.child("ellipsoid");
-  const std::vector<double> a = axes.asNumbers();
-  if (a.size() != 3 || !(a[0] > 0 && a[1] > 0 && a[2] > 0) || !std::isfinite(a[0] + a[1] + a[2]))
-    axes.fail("three positive full axes [length, width, height] in metres", YamlReader::describe(axes.node()));
+  p.requireMap("the random packing {ellipsoid: [length, width, height] or stl: {file, scale}, sphere_diameter, seed}");
+  p.finish({"ellipsoid", "stl", "sphere_diameter", "seed"});
+  const std::string body = p.exactlyOne({"ellipsoid", "stl"});
   const double d = p.positive("sphere_diameter");
   const long long seed = p.integer("seed", 1);
   if (seed < 0) p.child("seed").fail("a whole number >= 0", fmt::format("{}", seed));
-  RandomPackingResult r;
-  spec.shape = build(p, [&] {
-    r = randomEllipsoidPacking(a[0], a[1], a[2], d, static_cast<std::uint64_t>(seed), kMaxPackingSpheres);
-    return r.shape;
-  });
+  const auto s = static_cast<std::uint64_t>(seed);
+  if (body == "ellipsoid") {
+    const YamlReader axes = p.child("ellipsoid");
+    const std::vector<double> a = axes.asNumbers();
+    if (a.size() != 3 || !(a[0] > 0 && a[1] > 0 && a[2] > 0) || !std::isfinite(a[0] + a[1] + a[2]))
+      axes.fail("three positive full axes [length, width, height] in metres", YamlReader::describe(axes.node()));
+    spec.shape = build(p, [&] { return randomEllipsoidPacking(a[0], a[1], a[2], d, s, kMaxPackingSpheres).shape; });
+  } else {
+    const YamlReader st = p.child("stl");
+    st.requireMap("the STL surface {file, scale}");
+    st.finish({"file", "scale"});
+    const TriangleMesh mesh = readStlKeys(st);
+    // An open surface is an error of the stl block's file, the rest of the packing.
+    if (!isClosed(mesh))
+      st.child("file").fail("a closed surface (every edge shared by exactly two triangles)",
+                            "open edges or non-manifold edges");
+    spec.shape = build(p, [&] { return randomMeshPacking(mesh, d, s, kMaxPackingSpheres).shape; });
+  }
   spec.size = SizeDistribution::fixed(spec.shape.referenceSize);
 }
 
