@@ -14,6 +14,7 @@
 #include "grist/core/error.hpp"
 #include "grist/core/thread_policy.hpp"
 #include "grist/io/atomic_file.hpp"
+#include "plot_command.hpp"
 #include "repeat_command.hpp"
 
 namespace grist {
@@ -32,6 +33,7 @@ int runCalibrate(const CalibrateRequest& r) {
   StudyStore store(dir, spec, r.resume);
   fs::remove(dir / "calibration.json");  // an old analysis must not outlive an unfinished study
   fs::remove(dir / "response_surfaces.csv");
+  fs::remove_all(dir / "plots");  // nor its figures
   StudyRunner runner(spec, store, {jobs, threads, r.quiet, r.argv0});
   std::vector<UnitPoint> points;
   std::vector<std::vector<double>> measured;
@@ -61,6 +63,7 @@ int runCalibrate(const CalibrateRequest& r) {
               (dir / "calibration.json").string().c_str());
   const auto& best = res.calibration["best_point"];
   if (best.is_object()) std::printf("best point: %d, objective %s\n", best["point"].get<int>(), best["objective"].dump().c_str());
+  if (spec.plots) plotAfterRun(dir.string());  // a failure warns; the study's results stand, exit 0
   return 0;
 }
 

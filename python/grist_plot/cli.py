@@ -1,7 +1,10 @@
 """`python3 -m grist_plot OUTDIR`: every figure the folder's files allow.
 
+A folder with fit.json (grist fit) or calibration.json (grist calibrate) and
+no results.json gets that command's figures instead.
+
 Exit codes: 0 all figures written; 2 bad input (no such folder, a missing or
-garbled results.json / summary.json, a CSV a measurement names that is
+garbled results.json / summary.json / study files, a CSV a measurement names that is
 missing or garbled; the other figures are still written); 1 matplotlib or
 numpy missing. Unknown measurement types are skipped with a note."""
 
@@ -60,6 +63,17 @@ def main(argv=None):
             _error(str(e))
             return 2
         return 0
+    if os.path.exists(os.path.join(outdir, "calibration.json")) and not os.path.exists(results_path):
+        # A `grist calibrate` study folder (docs/calibrate.md).
+        from . import study_plots
+        try:
+            written, failed = study_plots.plot(outdir, _error)
+        except common.PlotError as e:
+            _error(str(e))
+            return 2
+        for path in written:
+            print(path)
+        return 2 if failed else 0
     summary_path = os.path.join(outdir, "summary.json")
     is_repeat = os.path.exists(summary_path)
     written, failed = [], 0

@@ -251,6 +251,7 @@ StudySpec loadStudy(const std::string& file) {
                     ? ObjectiveKind::Multiplicative
                     : ObjectiveKind::WeightedSquares;
   s.output = root.string("output", "");
+  s.plots = root.boolean("plots", false);
   root.finish();
 
   // Every point's scenario must pass the scenario parser now, not after

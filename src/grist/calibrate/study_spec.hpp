@@ -65,6 +65,7 @@ struct StudySpec {
   StudyMethod method;
   ObjectiveKind objective = ObjectiveKind::WeightedSquares;
   std::string output;         ///< output folder ("" : out/<study file stem>)
+  bool plots = false;         ///< draw the study's figures (grist plot) when it is done; not in the digest
   std::string text;           ///< the study file's text
 
   /// The design's points in the unit cube (design methods only).
