@@ -144,6 +144,13 @@ add_test(NAME python_grist_plot
          COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_grist_plot.py)
 set_tests_properties(python_grist_plot PROPERTIES LABELS unit
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+add_test(NAME python_grist_plot_study
+         COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_grist_plot_study.py)
+set_tests_properties(python_grist_plot_study PROPERTIES LABELS unit
+                     ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+add_test(NAME cli_calibrate_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_plot.sh $<TARGET_FILE:grist>
+                                         ${PROJECT_SOURCE_DIR}/examples/studies)
+set_tests_properties(cli_calibrate_plot PROPERTIES LABELS unit)
 add_test(NAME lab_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/lab_examples.sh $<TARGET_FILE:grist>
                                    ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(lab_examples PROPERTIES LABELS verification)
@@ -172,6 +179,13 @@ add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend --gtest_
 set_tests_properties(test_heap_friction_trend PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
 add_test(NAME calibration_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.AllFrictionsOverThreeSeeds)
 set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# Two targets, two frictions (issue 13): the wedge-hopper study recovers the
+# frictions of its synthetic lab values (docs/calibrate.md); 22 runs, about
+# 2.5 min on one core.
+add_test(NAME calibration_two_friction_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/two_friction_study.sh
+                                             $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR}/examples/studies)
+set_tests_properties(calibration_two_friction_study PROPERTIES LABELS calibration TIMEOUT 1200)
 # The measurements (issue 11) against closed forms, restarts and bad input.
 grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
 grist_test(test_restitution_drop verification verification/test_restitution_drop.cpp)

@@ -161,11 +161,11 @@ class TestStudyHelpers(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             study_folder(d, ONE, "grid")
             s = Study(d)
-            y = np.array([0.6, 0.64, 0.5])  # deviations 0, 2, 5 uncertainties
-            np.testing.assert_allclose(s.objective([y]), [0.0, 4.0, 25.0], rtol=1e-12)
+            y = np.array([0.62, 0.64, 0.5])  # deviations 1, 2, 5 uncertainties
+            np.testing.assert_allclose(s.objective([y]), [1.0, 4.0, 25.0], rtol=1e-12)
             study_folder(d, ONE, "grid", objective="multiplicative")
-            # normalised over the values given: (d - 0) / (5 - 0)
-            np.testing.assert_allclose(Study(d).objective([y]), [0.0, 0.4, 1.0], rtol=1e-12)
+            # normalised over the values given: (d - 1) / (5 - 1)
+            np.testing.assert_allclose(Study(d).objective([y]), [0.0, 0.25, 1.0], rtol=1e-12, atol=1e-15)
 
     def test_interval_widths_are_fractions_of_the_range(self):
         with tempfile.TemporaryDirectory() as d:
