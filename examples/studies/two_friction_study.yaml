@@ -17,7 +17,11 @@
 # fits the latter.
 #
 # Face-centred central composite design (9 points and 2 more centres),
-# 2 repeats a point: 22 runs of about 6 s each on one core.
+# 2 repeats a point: 22 runs of about 6-7 s each, 152 s on one core (measured).
+# Measured: each target alone allows a band across the whole rolling-friction
+# range; the two-target surrogate optimum is 0.364 / 0.223 (truth 0.45 /
+# 0.15): the two lab contours run nearly parallel in this small rig, so the
+# pair is narrowed to a band, not pinned (docs/calibrate.md).
 base: bead_wedge_hopper.yaml
 parameters:
   - {path: "interactions[grain,grain].static_friction", min: 0.2, max: 0.6}

@@ -44,6 +44,6 @@ def plot(study, plots_dir, k):
         ax.legend(fontsize=7)
     for j in range(n, rows * cols):
         axes[j // cols][j % cols].set_visible(False)
-    why = "" if surface.get("terms") else f"\nno response surface: {surface.get('reason', 'none in calibration.json')}"
+    why = "" if surface.get("terms") else f"\nno response surface: {surface.get('error', 'none in calibration.json')}"
     fig.suptitle(f"{study.name}: {label} at each run against each parameter{why}")
     return save(fig, plots_dir, f"target_{label}")
