@@ -34,6 +34,7 @@ target_compile_definitions(test_golden_trajectory PRIVATE GRIST_SOURCE_DIR="${PR
 grist_test(test_determinism verification verification/test_determinism.cpp)
 grist_test(test_least_squares unit unit/test_least_squares.cpp)
 grist_test(test_fracture_energy_fit verification unit/test_fracture_energy_fit.cpp)
+grist_test(test_fit_interval_coverage verification verification/test_fit_interval_coverage.cpp)
 grist_test(test_median_energy_fit verification unit/test_median_energy_fit.cpp)
 grist_test(test_t10_fit unit unit/test_t10_fit.cpp)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:grist>)
