@@ -14,6 +14,7 @@ option(GRIST_NATIVE "Tune for the building machine (-march=native)" ON)
 option(GRIST_BUILD_TESTS "Build the tests" ON)
 option(GRIST_BUILD_BENCH "Build the benchmarks" ON)
 option(GRIST_FUZZ "Build the libFuzzer target (clang)" OFF)
+option(GRIST_MPI "grist calibrate under mpirun, where MPI is found (docs/calibrate.md)" ON)
 
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
@@ -27,6 +28,21 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED CONFIG HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 if(NOT TARGET NLopt::nlopt_cxx)
   message(FATAL_ERROR "NLopt at ${NLopt_DIR} has no NLopt::nlopt_cxx target; install libnlopt-cxx-dev (scripts/setup.sh)")
+endif()
+
+# grist calibrate spreads its runs over the ranks of an mpirun job (Debian
+# openmpi-bin libopenmpi-dev). The C API is enough (OpenMPI's C++ bindings
+# are deprecated). Without it grist builds all the same and calibrate runs
+# on the local cores only.
+set(GRIST_HAVE_MPI OFF)
+if(GRIST_MPI)
+  enable_language(C)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(GRIST_HAVE_MPI ON)
+  else()
+    message(STATUS "MPI not found: grist calibrate runs on the local cores only (scripts/setup.sh installs OpenMPI)")
+  endif()
 endif()
 
 add_library(grist_warnings INTERFACE)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages grist needs to build, test, benchmark and plot
-# (grist plot: python3 with matplotlib and numpy).
+# (grist plot: python3 with matplotlib and numpy; grist calibrate under
+# mpirun: OpenMPI).
 # Does nothing when they are all present; otherwise runs apt-get update once
 # and installs the missing ones. Run as root (or with sudo).
 set -euo pipefail
@@ -9,6 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libyaml-cpp-dev libeigen3-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
+  openmpi-bin libopenmpi-dev
   python3 python3-numpy python3-yaml python3-matplotlib
 )
 

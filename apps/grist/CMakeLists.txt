@@ -3,6 +3,9 @@ include(GNUInstallDirs)
 add_executable(grist main.cpp repeat_command.cpp plot_command.cpp fit_command.cpp calibrate_command.cpp)
 target_link_libraries(grist PRIVATE grist_lib CLI11::CLI11 grist_warnings)
 target_compile_options(grist PRIVATE ${GRIST_OPT_FLAGS})
+if(GRIST_HAVE_MPI)
+  target_link_libraries(grist PRIVATE grist_mpi)
+endif()
 
 # grist plot runs `python3 -m grist_plot` (python/grist_plot). The
 # interpreter: Debian's, where python3-matplotlib installs, unless there is

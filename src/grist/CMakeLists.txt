@@ -56,6 +56,7 @@ add_library(grist_lib STATIC
   io/append_file.cpp
   io/folder_lock.cpp
   io/process_pool.cpp
+  io/folder_bundle.cpp
   io/csv_table.cpp
   io/pvd_writer.cpp
   io/vtk_writer.cpp
@@ -105,6 +106,7 @@ add_library(grist_lib STATIC
   calibrate/parameter_path.cpp
   calibrate/study_spec.cpp
   calibrate/study_store.cpp
+  calibrate/run_executor.cpp
   calibrate/study_runner.cpp
   calibrate/study_analysis.cpp
   calibrate/study_methods.cpp
@@ -122,3 +124,13 @@ target_link_libraries(grist_lib
   PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
   PRIVATE grist_warnings Eigen3::Eigen NLopt::nlopt_cxx)
 target_compile_options(grist_lib PRIVATE ${GRIST_OPT_FLAGS})
+
+# grist calibrate under mpirun (calibrate/mpi_executor.hpp): a library of
+# its own, so that only the grist program links libmpi.
+if(GRIST_HAVE_MPI)
+  add_library(grist_mpi STATIC calibrate/mpi_executor.cpp)
+  target_link_libraries(grist_mpi PUBLIC grist_lib MPI::MPI_C PRIVATE grist_warnings)
+  target_compile_definitions(grist_mpi PUBLIC GRIST_HAVE_MPI=1
+                             PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # mpi.h from C++: the C API only
+  target_compile_options(grist_mpi PRIVATE ${GRIST_OPT_FLAGS})
+endif()

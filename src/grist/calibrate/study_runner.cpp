@@ -11,7 +11,7 @@
 
 #include "grist/core/error.hpp"
 #include "grist/io/atomic_file.hpp"
-#include "grist/io/process_pool.hpp"
+#include "grist/io/process_pool.hpp"  // logTail
 #include "grist/sim/simulation.hpp"
 
 namespace grist::calibrate {
@@ -45,8 +45,8 @@ std::vector<double> meanMeasured(const std::vector<const RunRecord*>& records, s
   return mean;
 }
 
-StudyRunner::StudyRunner(const StudySpec& spec, StudyStore& store, RunnerOptions options)
-    : spec_(spec), store_(store), options_(std::move(options)) {}
+StudyRunner::StudyRunner(const StudySpec& spec, StudyStore& store, RunExecutor& executor, bool quiet)
+    : spec_(spec), store_(store), executor_(executor), quiet_(quiet) {}
 
 std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoint>& points) {
   struct Pending {
@@ -55,7 +55,7 @@ std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoin
     std::vector<double> values;
   };
   std::vector<Pending> pending;
-  std::vector<ProcessJob> jobs;
+  std::vector<RunRequest> jobs;
   const int first = nextPoint_;
   nextPoint_ += static_cast<int>(points.size());
   for (std::size_t j = 0; j < points.size(); ++j) {
@@ -73,17 +73,16 @@ std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoin
       const fs::path folder = store_.runFolder(p, r);
       fs::remove_all(folder);  // an unfinished run of a killed study starts afresh (runs are deterministic)
       ensureDirectory(folder);
-      writeFileAtomic(folder / "scenario.yaml", spec_.scenarioText(values));
+      std::string yaml = spec_.scenarioText(values);
+      writeFileAtomic(folder / "scenario.yaml", yaml);
       const std::uint64_t seed = spec_.runSeed(p, r);
-      jobs.push_back({{options_.argv0, "run", (folder / "scenario.yaml").string(), "--out", folder.string(), "--seed",
-                       std::to_string(seed), "--threads", options_.threads, "--quiet"},
-                      folder / "console.log"});
+      jobs.push_back({folder, std::move(yaml), seed});
       pending.push_back({p, r, seed, values});
     }
   }
   const int total = static_cast<int>(jobs.size());
   int finished = 0;
-  const PoolOutcome outcome = runProcesses(jobs, options_.jobs, [&](std::size_t k, const ProcessExit& e) {
+  const bool interrupted = executor_.execute(jobs, [&](std::size_t k, const RunOutcome& e) {
     if (!e.ok && e.afterStop) return true;  // stopped by Ctrl-C: not finished, run again on --resume
     const Pending& q = pending[k];
     const fs::path folder = store_.runFolder(q.point, q.repeat);
@@ -100,7 +99,7 @@ std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoin
     }
     store_.add(rec);
     ++finished;
-    if (!options_.quiet) {
+    if (!quiet_) {
       std::string m;
       for (std::size_t t = 0; t < rec.measured.size(); ++t)
         m += fmt::format(" {} = {}", spec_.targets[t].label(), std::isnan(rec.measured[t]) ? std::string("none") : fmt::format("{:.6g}", rec.measured[t]));
@@ -110,7 +109,7 @@ std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoin
     return true;
   });
   started_ += finished;
-  if (outcome.interrupted)
+  if (interrupted)
     throw Interrupted(fmt::format("interrupted: {} of {} runs of this batch finished and are stored in {}; continue "
                                   "with: grist calibrate {} --out {} --resume",
                                   finished, total, (store_.dir() / "runs.csv").string(), spec_.file,

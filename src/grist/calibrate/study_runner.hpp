@@ -1,5 +1,6 @@
-// Runs a study's points as `grist run` child processes on the local cores
-// and reads back their measurements. measure() has the shape of the
+// Runs a study's points as `grist run` processes, through a RunExecutor
+// (the local cores or the ranks of an MPI job), and reads back their
+// measurements. measure() has the shape of the
 // optimisers' BatchMeasure callback (optimise.hpp, bayesian.hpp): unit-cube
 // points in, per point the mean over its repeats of each target out (NaN
 // where no repeat gave a value). Every finished run is stored at once
@@ -8,21 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "grist/calibrate/run_executor.hpp"
 #include "grist/calibrate/study_spec.hpp"
 #include "grist/calibrate/study_store.hpp"
 
 namespace grist::calibrate {
 
-struct RunnerOptions {
-  int jobs = 1;              ///< runs at a time
-  std::string threads = "1"; ///< --threads of each run
-  bool quiet = false;        ///< no progress lines
-  std::string argv0 = "grist";
-};
-
 class StudyRunner {
  public:
-  StudyRunner(const StudySpec& spec, StudyStore& store, RunnerOptions options);
+  /// `quiet`: no progress lines. The executor must outlive the runner.
+  StudyRunner(const StudySpec& spec, StudyStore& store, RunExecutor& executor, bool quiet);
 
   /// Measures a batch: point j of the batch gets the study's point index
   /// next + j (indices count up over all batches of a study, so a resumed
@@ -38,7 +34,8 @@ class StudyRunner {
  private:
   const StudySpec& spec_;
   StudyStore& store_;
-  RunnerOptions options_;
+  RunExecutor& executor_;
+  bool quiet_;
   int nextPoint_ = 0;
   int started_ = 0, reused_ = 0;
 };

@@ -89,7 +89,8 @@ std::string logTail(const fs::path& file) {
 }
 
 PoolOutcome runProcesses(const std::vector<ProcessJob>& jobs, int parallel,
-                         const std::function<bool(std::size_t, const ProcessExit&)>& onExit) {
+                         const std::function<bool(std::size_t, const ProcessExit&)>& onExit,
+                         const std::function<bool()>& stopRequested) {
   gPoolStop = 0;
   struct sigaction sa {}, oldInt{}, oldTerm{};
   sa.sa_handler = onPoolStop;
@@ -118,6 +119,7 @@ PoolOutcome runProcesses(const std::vector<ProcessJob>& jobs, int parallel,
     }
     if (gPoolStop) stopping = out.interrupted = true;
     if (running.empty()) break;
+    if (!stopping && stopRequested && stopRequested()) stopping = true;
     if (stopping && !forwarded) stopAll();
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);

@@ -34,8 +34,12 @@ struct PoolOutcome {
 /// it returns false the pool stops: SIGINT goes to the running children and
 /// no new job starts. Throws grist::RunError when a child cannot be started.
 /// Restores the previous SIGINT/SIGTERM handlers before it returns.
+/// `stopRequested`, when given, is asked about every 20 ms while children
+/// run; true stops the pool as a Ctrl-C does (an MPI worker's stop message,
+/// calibrate/mpi_executor.hpp), except that `interrupted` stays false.
 PoolOutcome runProcesses(const std::vector<ProcessJob>& jobs, int parallel,
-                         const std::function<bool(std::size_t, const ProcessExit&)>& onExit);
+                         const std::function<bool(std::size_t, const ProcessExit&)>& onExit,
+                         const std::function<bool()>& stopRequested = {});
 
 /// The last lines (up to 2000 bytes) of a child's log, for failure messages.
 std::string logTail(const std::filesystem::path& file);
