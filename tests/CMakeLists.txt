@@ -134,6 +134,9 @@ grist_test(test_calibrate_math unit unit/test_calibrate_math.cpp)
 add_test(NAME cli_calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:grist>
                                     ${PROJECT_SOURCE_DIR}/examples/studies)
 set_tests_properties(cli_calibrate PROPERTIES LABELS verification)
+add_test(NAME cli_calibrate_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_mpi.sh $<TARGET_FILE:grist>
+                                        ${PROJECT_SOURCE_DIR}/examples/studies ${GRIST_HAVE_MPI})
+set_tests_properties(cli_calibrate_mpi PROPERTIES LABELS verification SKIP_RETURN_CODE 77)
 add_test(NAME cli_repeat COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/repeat.sh $<TARGET_FILE:grist>)
 set_tests_properties(cli_repeat PROPERTIES LABELS regression)
 

@@ -4,6 +4,7 @@
 #include <mpi.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <csignal>
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum Tag : int { kJob = 1, kResult = 2, kStop = 3 };
+enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStopped = 4 };
 constexpr useconds_t kPollMicroseconds = 20000;
 
 volatile std::sig_atomic_t gStop = 0;
@@ -60,17 +61,37 @@ MpiSession::MpiSession() {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   stopped_.assign(static_cast<std::size_t>(size_), false);
+  answering_.assign(static_cast<std::size_t>(size_), false);
 }
 
 void MpiSession::stopWorker(int r) {
   if (stopped_[static_cast<std::size_t>(r)]) return;
   MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD);
   stopped_[static_cast<std::size_t>(r)] = true;
+  answering_[static_cast<std::size_t>(r)] = true;
+}
+
+void MpiSession::awaitStopped(const std::function<void(int, const std::string&)>& onResult) {
+  for (;;) {
+    bool any = false;
+    for (bool a : answering_) any = any || a;
+    if (!any) return;
+    MPI_Status st;
+    if (!probe(MPI_ANY_SOURCE, MPI_ANY_TAG, st)) {
+      ::usleep(kPollMicroseconds);
+      continue;
+    }
+    const std::string bytes = receiveBytes(st);
+    if (st.MPI_TAG == kStopped) answering_[static_cast<std::size_t>(st.MPI_SOURCE)] = false;
+    else if (st.MPI_TAG == kResult && onResult) onResult(st.MPI_SOURCE, bytes);
+  }
 }
 
 MpiSession::~MpiSession() {
-  if (rank_ == 0)
+  if (rank_ == 0) {
     for (int r = 1; r < size_; ++r) stopWorker(r);
+    awaitStopped({});  // a worker blocked sending a result it finished would never reach MPI_Finalize
+  }
   MPI_Finalize();
 }
 
@@ -90,14 +111,33 @@ bool MpiRunExecutor::execute(const std::vector<RunRequest>& runs,
   constexpr std::size_t kIdle = static_cast<std::size_t>(-1);
   std::vector<std::size_t> busy(static_cast<std::size_t>(session_.size()), kIdle);  // run index per rank
   std::size_t next = 0;
-  bool stopping = false, interrupted = false;
+  // A result: its files into the run's folder, then onDone.
+  const auto take = [&](int from, const std::string& bytes, std::size_t k) {
+    const std::string what = fmt::format("the result of run {} from MPI rank {}", runs[k].folder.filename().string(), from);
+    BinaryReader rd(bytes.data(), bytes.size(), what);
+    RunOutcome e;
+    e.ok = rd.pod<std::uint8_t>() != 0;
+    e.description = rd.str();
+    e.seconds = rd.pod<double>();
+    e.afterStop = rd.pod<std::uint8_t>() != 0;
+    if (rd.pod<std::uint8_t>() != 0) session_.markStopped(from);  // it quit after a signal of its own
+    unpackFolder(rd.str(), runs[k].folder, what);
+    return onDone(k, e);
+  };
+  // Stops the busy workers and waits for each to say so; a run that
+  // finished meanwhile is stored, one stopped is run again on --resume.
   const auto stopBusy = [&] {
     for (int r = 1; r < session_.size(); ++r)
       if (busy[static_cast<std::size_t>(r)] != kIdle) session_.stopWorker(r);
+    session_.awaitStopped([&](int from, const std::string& bytes) {
+      const std::size_t k = busy[static_cast<std::size_t>(from)];
+      busy[static_cast<std::size_t>(from)] = kIdle;
+      if (k != kIdle) take(from, bytes, k);
+    });
+    std::fill(busy.begin(), busy.end(), kIdle);
   };
   for (;;) {
-    if (gStop && !interrupted) {
-      stopping = interrupted = true;
+    if (gStop) {
       // Named here because a worker that died makes mpirun SIGTERM rank 0:
       // this line says which run that worker had.
       for (int r = 1; r < session_.size(); ++r)
@@ -105,8 +145,9 @@ bool MpiRunExecutor::execute(const std::vector<RunRequest>& runs,
           std::fprintf(stderr, "calibrate: stopping; run %s was on rank %d\n",
                        runs[busy[static_cast<std::size_t>(r)]].folder.filename().c_str(), r);
       stopBusy();
+      return true;
     }
-    for (int r = 1; r < session_.size() && !stopping && next < runs.size(); ++r) {
+    for (int r = 1; r < session_.size() && next < runs.size(); ++r) {
       if (busy[static_cast<std::size_t>(r)] != kIdle || session_.workerStopped(r)) continue;
       BinaryWriter w;
       w.str(runs[next].folder.filename().string());
@@ -128,22 +169,12 @@ bool MpiRunExecutor::execute(const std::vector<RunRequest>& runs,
     const std::string bytes = receiveBytes(st);
     const std::size_t k = busy[static_cast<std::size_t>(from)];
     busy[static_cast<std::size_t>(from)] = kIdle;
-    if (k == kIdle) continue;  // not ours: cannot happen with the protocol above
-    const std::string what = fmt::format("the result of run {} from MPI rank {}", runs[k].folder.filename().string(), from);
-    BinaryReader rd(bytes.data(), bytes.size(), what);
-    RunOutcome e;
-    e.ok = rd.pod<std::uint8_t>() != 0;
-    e.description = rd.str();
-    e.seconds = rd.pod<double>();
-    e.afterStop = rd.pod<std::uint8_t>() != 0 || stopping;
-    if (rd.pod<std::uint8_t>() != 0) session_.markStopped(from);  // it quit after a signal of its own
-    unpackFolder(rd.str(), runs[k].folder, what);
-    if (!onDone(k, e) && !stopping) {
-      stopping = true;
+    if (k != kIdle && !take(from, bytes, k)) {
       stopBusy();
+      next = runs.size();  // no new run, as the local pool
     }
   }
-  return interrupted;
+  return false;
 }
 
 int runMpiWorker(const std::string& argv0) {
@@ -154,7 +185,10 @@ int runMpiWorker(const std::string& argv0) {
       continue;
     }
     const std::string bytes = receiveBytes(st);
-    if (st.MPI_TAG == kStop) return 0;
+    if (st.MPI_TAG == kStop) {
+      MPI_Send(nullptr, 0, MPI_BYTE, 0, kStopped, MPI_COMM_WORLD);
+      return 0;
+    }
     BinaryReader rd(bytes.data(), bytes.size(), "a job from MPI rank 0");
     const std::string name = rd.str(), yaml = rd.str();
     const auto seed = rd.pod<std::uint64_t>();
@@ -166,7 +200,7 @@ int runMpiWorker(const std::string& argv0) {
     std::string templ = (fs::path(tmpdir && *tmpdir ? tmpdir : "/tmp") / ("grist-" + name + "-XXXXXX")).string();
     RunOutcome e;
     bool stopMessage = false, signalled = false;
-    std::string files;
+    std::string files;  // none after a signal: a short message does not block (MPI sends it eagerly)
     if (::mkdtemp(templ.data()) == nullptr) {
       e.description = fmt::format("no temporary folder {} on the worker: {}", templ, std::strerror(errno));
     } else {
@@ -186,19 +220,23 @@ int runMpiWorker(const std::string& argv0) {
               return stopMessage = true;
             });
         signalled = out.interrupted;
-        files = packFolder(dir);
+        if (!signalled && !stopMessage) files = packFolder(dir);
       } catch (const std::exception& x) {
         e = {false, fmt::format("on the worker: {}", x.what()), 0, false};
       }
       std::error_code ec;
       fs::remove_all(dir, ec);
     }
+    if (stopMessage) {  // rank 0 asked: the stopped run is not sent, it reruns on --resume
+      MPI_Send(nullptr, 0, MPI_BYTE, 0, kStopped, MPI_COMM_WORLD);
+      return 0;
+    }
     BinaryWriter w;
     w.pod<std::uint8_t>(e.ok ? 1 : 0);
     w.str(e.description);
     w.pod<double>(e.seconds);
     w.pod<std::uint8_t>(e.afterStop ? 1 : 0);
-    w.pod<std::uint8_t>(stopMessage || signalled ? 1 : 0);
+    w.pod<std::uint8_t>(signalled ? 1 : 0);
     if (files.empty()) {  // no folder, or it could not be read: a bundle of no files
       BinaryWriter none;
       none.pod<std::uint64_t>(0);
@@ -206,7 +244,10 @@ int runMpiWorker(const std::string& argv0) {
     }
     w.str(files);
     sendBytes(w.bytes(), 0, kResult);
-    if (stopMessage || signalled) return 0;
+    if (signalled) {  // SIGINT/SIGTERM on this rank: its run told rank 0 it was stopped; quit
+      MPI_Send(nullptr, 0, MPI_BYTE, 0, kStopped, MPI_COMM_WORLD);  // for rank 0 if it is waiting in awaitStopped
+      return 0;
+    }
   }
 }
 

@@ -7,8 +7,8 @@
 // MPI_Init: other commands, and the runs a worker starts, never do.
 //
 // Messages (all from or to rank 0): a job (scenario text, seed, threads,
-// run name), a result (exit, seconds, the run folder's files), and stop
-// (stop the run going, if any, answer with its result, and quit).
+// run name), a result (exit, seconds, the run folder's files), stop (stop
+// the run going, if any, and quit) and stopped (the answer to stop).
 //
 // Nobody waits in a blocking MPI call: OpenMPI's blocking receive polls at
 // full speed and would take a core from the runs, so every wait is
@@ -39,15 +39,19 @@ class MpiSession {
   MpiSession& operator=(const MpiSession&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
-  /// Rank 0: sends stop to worker `r` (once).
+  /// Rank 0: sends stop to worker `r` (once); it answers "stopped" when
+  /// its run, if any, has been stopped and its folder removed.
   void stopWorker(int r);
+  /// Rank 0: waits until every worker sent stop has answered; a result
+  /// that comes meanwhile (a run that finished first) goes to `onResult`.
+  void awaitStopped(const std::function<void(int, const std::string&)>& onResult);
   bool workerStopped(int r) const { return stopped_[static_cast<std::size_t>(r)]; }
   /// Rank 0: worker `r` has quit on its own (after a SIGTERM of its own).
   void markStopped(int r) { stopped_[static_cast<std::size_t>(r)] = true; }
 
  private:
   int rank_ = 0, size_ = 1;
-  std::vector<bool> stopped_;
+  std::vector<bool> stopped_, answering_;
 };
 
 /// Rank 0's executor: one run at a time on each worker rank 1..size-1.
