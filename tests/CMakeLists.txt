@@ -131,6 +131,7 @@ grist_test(test_contact_force_stats unit unit/test_contact_force_stats.cpp)
 grist_test(test_random unit unit/test_random.cpp)
 grist_test(test_repeat_summary unit unit/test_repeat_summary.cpp)
 grist_test(test_calibrate_math unit unit/test_calibrate_math.cpp)
+grist_test(test_folder_bundle unit unit/test_folder_bundle.cpp)
 add_test(NAME cli_calibrate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate.sh $<TARGET_FILE:grist>
                                     ${PROJECT_SOURCE_DIR}/examples/studies)
 set_tests_properties(cli_calibrate PROPERTIES LABELS verification)

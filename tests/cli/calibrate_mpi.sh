@@ -34,6 +34,8 @@ for d in one/runs/*; do
   cmp "$d/scenario.yaml" m3/runs/$r/scenario.yaml || fail "$r: scenario.yaml differs"
   cmp "$d/energy.csv" m3/runs/$r/energy.csv || fail "$r: energy.csv differs"
   grep -q "$tmp/wtmp/grist-$r-" m3/runs/$r/run.json || fail "$r did not run in a worker's folder: $(cat m3/runs/$r/run.json)"
+  seed=$(grep -o -- '--seed [0-9]*' "$d/run.json")
+  [[ -n $seed && $(grep -o -- '--seed [0-9]*' m3/runs/$r/run.json) == "$seed" ]] || fail "$r: not run with $seed"
 done
 [[ -z "$(ls wtmp)" ]] || fail "the workers left their temporary folders: $(ls wtmp)"
 
