@@ -12,12 +12,13 @@ studies=$(realpath "${2:?}")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/same_study_file.sh"
 cd "$tmp" || exit 1
 study=$studies/restitution_study.yaml
 
 "$grist" calibrate "$study" --out one --jobs 1 --quiet > one.log 2>&1 || fail "--jobs 1: $(cat one.log)"
 "$grist" calibrate "$study" --out two --jobs 2 > two.log 2>&1 || fail "--jobs 2: $(cat two.log)"
-for f in runs.csv calibration.json response_surfaces.csv; do cmp one/$f two/$f || fail "$f differs between --jobs 1 and 2"; done
+for f in runs.csv calibration.json response_surfaces.csv; do same one/$f two/$f || fail "$f differs between --jobs 1 and 2"; done
 [[ $(grep -c '^calibrate: p000[0-4]_r00 finished' two.log) == 5 ]] || fail "no progress line per run: $(cat two.log)"
 python3 - one <<'PY' || fail "the surface does not recover the input restitution"
 import json, sys
@@ -33,6 +34,14 @@ assert abs(opt - 0.6) < 0.01, opt       # the lab target 0.6, within the step's 
 assert c["best_point"]["point"] == 2, c["best_point"]
 PY
 
+# runs.csv: a wall time per run, status ok, no reason.
+python3 - one/runs.csv <<'PY' || fail "runs.csv lacks wall times or statuses"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+assert len(rows) == 5 and all(float(r["wall_seconds"]) > 0 for r in rows), rows
+assert all(r["status"] == "ok" and r["reason"] == "" for r in rows), rows
+PY
+
 # Cut short: as if killed after three runs (runs.csv holds what was done).
 cp -r one part
 head -n 4 one/runs.csv > part/runs.csv
@@ -40,8 +49,8 @@ rm -rf part/runs/p0003_r00 part/runs/p0004_r00 part/calibration.json
 before=$(stat -c %Y.%s part/runs/p0000_r00/results.json)
 sleep 1
 "$grist" calibrate "$study" --out part --resume > part.log 2>&1 || fail "--resume: $(cat part.log)"
-cmp one/runs.csv part/runs.csv || fail "resumed runs.csv differs from the uninterrupted one"
-cmp one/calibration.json part/calibration.json || fail "resumed calibration.json differs"
+same one/runs.csv part/runs.csv || fail "resumed runs.csv differs from the uninterrupted one"
+same one/calibration.json part/calibration.json || fail "resumed calibration.json differs"
 grep -q '5 runs (3 from an earlier call)' part.log || fail "resume reran finished runs: $(cat part.log)"
 [[ $(grep -c 'finished, ' part.log) == 2 ]] || fail "resume ran other than the 2 missing runs: $(cat part.log)"
 [[ $(stat -c %Y.%s part/runs/p0000_r00/results.json) == "$before" ]] || fail "a finished run was rewritten"
@@ -68,8 +77,8 @@ n=$(($(wc -l < opt/runs.csv) - 1))
 for d in optpart/runs/p*; do k=${d##*/p}; k=$((10#${k%%_*})); ((k >= 4)) && rm -rf "$d"; done
 rm -f optpart/calibration.json
 "$grist" calibrate "$opt" --out optpart --resume > optpart.log 2>&1 || fail "optimise --resume: $(cat optpart.log)"
-cmp opt/runs.csv optpart/runs.csv || fail "resumed optimise runs.csv differs"
-cmp opt/calibration.json optpart/calibration.json || fail "resumed optimise calibration.json differs"
+same opt/runs.csv optpart/runs.csv || fail "resumed optimise runs.csv differs"
+same opt/calibration.json optpart/calibration.json || fail "resumed optimise calibration.json differs"
 grep -q "$n runs (4 from an earlier call)" optpart.log || fail "optimise resume reran runs: $(cat optpart.log)"
 
 # bayesian on restitution and friction, one target: the posterior of the

@@ -17,6 +17,7 @@ if ! command -v mpirun > /dev/null; then echo "SKIP: mpirun is not installed (op
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$(realpath "${BASH_SOURCE[0]}")")/same_study_file.sh"
 cd "$tmp" || exit 1
 mkdir wtmp
 # --allow-run-as-root: CI runs as root; the workers' temporary folders under wtmp.
@@ -25,7 +26,7 @@ study=$studies/restitution_study.yaml
 
 "$grist" calibrate "$study" --out one --jobs 1 --quiet > one.log 2>&1 || fail "local --jobs 1: $(cat one.log)"
 mpi 3 calibrate "$study" --out m3 > m3.log 2>&1 || fail "mpirun -np 3: $(cat m3.log)"
-for f in runs.csv calibration.json response_surfaces.csv; do cmp one/$f m3/$f || fail "$f differs between local and mpirun"; done
+for f in runs.csv calibration.json response_surfaces.csv; do same one/$f m3/$f || fail "$f differs between local and mpirun"; done
 grep -q '2 at a time' m3.log || fail "3 ranks are not 2 runs at a time: $(cat m3.log)"
 for d in one/runs/*; do
   r=${d##*/}
@@ -46,8 +47,8 @@ rm -rf part/runs/p0003_r00 part/runs/p0004_r00 part/calibration.json
 before=$(stat -c %Y.%s part/runs/p0000_r00/results.json)
 sleep 1
 mpi 3 calibrate "$study" --out part --resume > part.log 2>&1 || fail "mpirun --resume: $(cat part.log)"
-cmp one/runs.csv part/runs.csv || fail "resumed runs.csv differs from the uninterrupted one"
-cmp one/calibration.json part/calibration.json || fail "resumed calibration.json differs"
+same one/runs.csv part/runs.csv || fail "resumed runs.csv differs from the uninterrupted one"
+same one/calibration.json part/calibration.json || fail "resumed calibration.json differs"
 grep -q '5 runs (3 from an earlier call)' part.log || fail "resume reran finished runs: $(cat part.log)"
 [[ $(grep -c 'finished, ' part.log) == 2 ]] || fail "resume ran other than the 2 missing runs: $(cat part.log)"
 [[ $(stat -c %Y.%s part/runs/p0000_r00/results.json) == "$before" ]] || fail "a finished run was rewritten"
@@ -55,14 +56,14 @@ grep -q '5 runs (3 from an earlier call)' part.log || fail "resume reran finishe
 
 # One rank: rank 0 runs the study on the local cores.
 mpi 1 calibrate "$study" --out m1 --jobs 2 --quiet > m1.log 2>&1 || fail "mpirun -np 1: $(cat m1.log)"
-cmp one/calibration.json m1/calibration.json || fail "calibration.json differs between local and mpirun -np 1"
+same one/calibration.json m1/calibration.json || fail "calibration.json differs between local and mpirun -np 1"
 grep -q -- "--out m1/runs/p0000_r00" m1/runs/p0000_r00/run.json || fail "-np 1 did not run locally"
 
 # optimise: one point a batch, the workers take turns.
 opt=$studies/restitution_optimise.yaml
 "$grist" calibrate "$opt" --out opt --quiet > opt.log 2>&1 || fail "local optimise: $(cat opt.log)"
 mpi 3 calibrate "$opt" --out mopt --quiet > mopt.log 2>&1 || fail "mpirun optimise: $(cat mopt.log)"
-for f in runs.csv calibration.json; do cmp opt/$f mopt/$f || fail "optimise $f differs between local and mpirun"; done
+for f in runs.csv calibration.json; do same opt/$f mopt/$f || fail "optimise $f differs between local and mpirun"; done
 
 # Bad input on rank 0: exit 2 with the message, and the workers let go
 # (timeout 120 in mpi() would end a hang with 124).

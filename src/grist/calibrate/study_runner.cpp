@@ -33,6 +33,28 @@ std::vector<double> targetValues(const StudySpec& spec, const std::string& resul
   return v;
 }
 
+std::vector<double> otherValues(const StudySpec& spec, const std::string& resultsJson) {
+  std::vector<double> v(spec.otherMeasurements.size(), std::numeric_limits<double>::quiet_NaN());
+  const nlohmann::json j = nlohmann::json::parse(resultsJson, nullptr, false);
+  if (!j.is_object() || !j.contains("measurements") || !j["measurements"].is_object()) return v;
+  const auto& m = j["measurements"];
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string& name = spec.otherMeasurements[k];
+    if (m.contains(name) && m[name].is_object() && m[name].contains("value") && m[name]["value"].is_number())
+      v[k] = m[name]["value"].get<double>();
+  }
+  return v;
+}
+
+std::string failureReason(const std::filesystem::path& log, const std::string& exit) {
+  // grist's own last word: its "error:" or "run failed:" line, else the exit.
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.rfind("error: ", 0) == 0 || line.rfind("run failed: ", 0) == 0) last = line;
+  return last.empty() ? exit : exit + ": " + last;
+}
+
 std::vector<double> meanMeasured(const std::vector<const RunRecord*>& records, std::size_t targets) {
   std::vector<double> mean(targets, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t t = 0; t < targets; ++t) {
@@ -87,13 +109,17 @@ std::vector<std::vector<double>> StudyRunner::measure(const std::vector<UnitPoin
     const Pending& q = pending[k];
     const fs::path folder = store_.runFolder(q.point, q.repeat);
     RunRecord rec{q.point, q.repeat, q.seed, q.values, {}, e.ok ? "ok" : "failed"};
+    rec.wallSeconds = e.seconds;
     if (e.ok) {
       std::ifstream in(folder / "results.json", std::ios::binary);
       std::stringstream ss;
       ss << in.rdbuf();
       rec.measured = targetValues(spec_, ss.str());
+      rec.others = otherValues(spec_, ss.str());
     } else {
       rec.measured.assign(spec_.targets.size(), std::numeric_limits<double>::quiet_NaN());
+      rec.others.assign(spec_.otherMeasurements.size(), std::numeric_limits<double>::quiet_NaN());
+      rec.reason = failureReason(folder / "console.log", e.description);
       std::fprintf(stderr, "calibrate: run %s failed with %s; the end of its console.log:\n%s\n",
                    folder.filename().c_str(), e.description.c_str(), logTail(folder / "console.log").c_str());
     }

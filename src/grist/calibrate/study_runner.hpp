@@ -6,6 +6,7 @@
 // where no repeat gave a value). Every finished run is stored at once
 // (study_store.hpp), and a run already in the store is not run again.
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,12 @@ class StudyRunner {
 /// The measured value of each target in a results.json text: NaN where the
 /// measurement, or its field, is missing or not a number.
 std::vector<double> targetValues(const StudySpec& spec, const std::string& resultsJson);
+
+/// The `value` of each of spec.otherMeasurements in a results.json text (NaN where missing).
+std::vector<double> otherValues(const StudySpec& spec, const std::string& resultsJson);
+
+/// Why a run failed: its exit and the last "error:" or "run failed:" line of its console log.
+std::string failureReason(const std::filesystem::path& log, const std::string& exit);
 
 /// Per target, the mean over the records (NaN ones left out; NaN if none).
 std::vector<double> meanMeasured(const std::vector<const RunRecord*>& records, std::size_t targets);

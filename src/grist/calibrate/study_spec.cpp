@@ -218,6 +218,8 @@ StudySpec loadStudy(const std::string& file) {
 
   std::set<std::string> measures;
   for (const auto& m : scenario.measures) measures.insert(m.name);
+  std::vector<std::string> measureOrder;
+  for (const auto& m : scenario.measures) measureOrder.push_back(m.name);
   const YamlReader targets = root.child("targets");
   if (!targets.isSequence() || targets.node().size() == 0) targets.fail("a list of targets {measurement, value, uncertainty, weight}", YamlReader::describe(targets.node()));
   std::set<std::string> labels;
@@ -243,6 +245,8 @@ StudySpec loadStudy(const std::string& file) {
     t.finish();
     s.targets.push_back(st);
   }
+  for (const auto& name : measureOrder)
+    if (!labels.count(name)) s.otherMeasurements.push_back(name);
 
   s.repeats = wholeIn(root, "repeats", 1, 1000, 1);
   const YamlReader method = root.child("method");

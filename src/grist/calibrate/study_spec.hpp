@@ -61,6 +61,9 @@ struct StudySpec {
   std::uint64_t baseSeed = 0; ///< its simulation.seed
   std::vector<StudyParameter> parameters;
   std::vector<StudyTarget> targets;
+  /// The base scenario's other measurements (by name, in its order): their
+  /// `value` goes into runs.csv beside the targets.
+  std::vector<std::string> otherMeasurements;
   int repeats = 1;
   StudyMethod method;
   ObjectiveKind objective = ObjectiveKind::WeightedSquares;

@@ -119,12 +119,21 @@ std::string StudyStore::csvText(const StudySpec& s, const std::vector<RunRecord>
   std::string out = "point,repeat,seed";
   for (const auto& p : s.parameters) out += fmt::format(",{}", csvField(p.path));
   for (const auto& t : s.targets) out += fmt::format(",{}", csvField(t.label()));
-  out += ",status\n";
+  for (const auto& m : s.otherMeasurements) out += fmt::format(",{}", csvField(m));
+  out += ",wall_seconds,status,reason\n";
   for (const RunRecord& r : records) {
     out += fmt::format("{},{},{}", r.point, r.repeat, r.seed);
     for (double v : r.parameters) out += fmt::format(",{}", number(v));
     for (double v : r.measured) out += fmt::format(",{}", number(v));
-    out += fmt::format(",{}\n", r.status);
+    for (std::size_t k = 0; k < s.otherMeasurements.size(); ++k)
+      out += fmt::format(",{}", number(k < r.others.size() ? r.others[k] : std::numeric_limits<double>::quiet_NaN()));
+    // The reason is one line of text: quotes become apostrophes, so the
+    // field needs no escaping beyond its own quotes.
+    std::string why = r.reason;
+    for (char& c : why)
+      if (c == '"') c = '\'';
+      else if (c == '\n' || c == '\r') c = ' ';
+    out += fmt::format(",{:.3f},{},{}\n", r.wallSeconds, r.status, csvField(why));
   }
   return out;
 }
@@ -140,21 +149,22 @@ std::vector<RunRecord> StudyStore::parseCsv(const StudySpec& s, const std::strin
     ++lineNo;
     const auto bad = [&](const std::string& found) {
       throw Error(SourceLocation{file, lineNo, "runs.csv"},
-                  "a row point,repeat,seed, the parameters, the targets, status of this study", found);
+                  "a row point,repeat,seed, the parameters, the targets, the other measurements, wall_seconds, status, reason of this study", found);
     };
     if (lineNo == 1) {
       if (fmt::format("{}\n", line) != header) bad(fmt::format("the header '{}'", line));
       continue;
     }
-    std::vector<std::string> f;
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t c = line.find(',', i);
-      f.push_back(line.substr(i, c == std::string::npos ? std::string::npos : c - i));
-      if (c == std::string::npos) break;
-      i = c + 1;
+    // Fields split at commas outside double quotes (only the reason is quoted).
+    std::vector<std::string> f(1);
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) f.emplace_back();
+      else f.back() += c;
     }
-    if (f.size() != 4 + np + nt) bad(fmt::format("{} fields", f.size()));
+    const std::size_t no = s.otherMeasurements.size();
+    if (quoted || f.size() != 6 + np + nt + no) bad(fmt::format("{} fields", f.size()));
     const auto num = [&](const std::string& t) {
       if (t.empty()) return std::numeric_limits<double>::quiet_NaN();
       char* end = nullptr;
@@ -168,7 +178,10 @@ std::vector<RunRecord> StudyStore::parseCsv(const StudySpec& s, const std::strin
     r.seed = std::strtoull(f[2].c_str(), nullptr, 10);
     for (std::size_t k = 0; k < np; ++k) r.parameters.push_back(num(f[3 + k]));
     for (std::size_t k = 0; k < nt; ++k) r.measured.push_back(num(f[3 + np + k]));
-    r.status = f.back();
+    for (std::size_t k = 0; k < no; ++k) r.others.push_back(num(f[3 + np + nt + k]));
+    r.wallSeconds = num(f[3 + np + nt + no]);
+    r.status = f[4 + np + nt + no];
+    r.reason = f[5 + np + nt + no];
     if (r.status != "ok" && r.status != "failed") bad(fmt::format("status '{}'", r.status));
     out.push_back(r);
   }

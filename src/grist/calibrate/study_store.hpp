@@ -22,6 +22,9 @@ struct RunRecord {
   std::vector<double> parameters;  ///< the values, in the study's order
   std::vector<double> measured;    ///< per target; NaN where the run gave none
   std::string status;              ///< "ok" (exit 0) or "failed"
+  std::vector<double> others;      ///< the `value` of each of spec.otherMeasurements; NaN where none
+  double wallSeconds = 0;          ///< the run's wall time
+  std::string reason;              ///< why a failed run failed (its last error line), else empty
 };
 
 /// The digest of what shapes a study's runs: the base scenario's text, the
