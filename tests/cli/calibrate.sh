@@ -42,6 +42,18 @@ assert len(rows) == 5 and all(float(r["wall_seconds"]) > 0 for r in rows), rows
 assert all(r["status"] == "ok" and r["reason"] == "" for r in rows), rows
 PY
 
+# seeds: common gives every point the same seed; the default a seed per point.
+sed 's/^method:/seeds: common\nmethod:/' "$study" > "$studies/.common_$$.yaml"
+"$grist" calibrate "$studies/.common_$$.yaml" --out common --quiet > common.log 2>&1 || fail "seeds: common: $(cat common.log)"
+rm -f "$studies/.common_$$.yaml"
+python3 - one/runs.csv common/runs.csv <<'PY' || fail "seeds: common does not share the seed, or the default does"
+import csv, sys
+per = [r["seed"] for r in csv.DictReader(open(sys.argv[1], newline=""))]
+com = [r["seed"] for r in csv.DictReader(open(sys.argv[2], newline=""))]
+assert len(set(per)) == len(per) == 5, per
+assert len(set(com)) == 1 and len(com) == 5, com
+PY
+
 # Cut short: as if killed after three runs (runs.csv holds what was done).
 cp -r one part
 head -n 4 one/runs.csv > part/runs.csv

@@ -51,7 +51,10 @@ std::string StudySpec::scenarioText(const std::vector<double>& v) const {
 }
 
 std::uint64_t StudySpec::runSeed(int point, int repeat) const {
-  return repeatSeed(streamSeed(baseSeed, static_cast<std::uint64_t>(point)), static_cast<std::uint64_t>(repeat));
+  // common: every point's repeat r shares one seed (common random numbers),
+  // so the differences between points are the parameters' alone.
+  const std::uint64_t stream = commonSeeds ? 0 : static_cast<std::uint64_t>(point);
+  return repeatSeed(streamSeed(baseSeed, stream), static_cast<std::uint64_t>(repeat));
 }
 
 std::vector<LabValue> StudySpec::labValues() const {
@@ -249,6 +252,7 @@ StudySpec loadStudy(const std::string& file) {
     if (!labels.count(name)) s.otherMeasurements.push_back(name);
 
   s.repeats = wholeIn(root, "repeats", 1, 1000, 1);
+  s.commonSeeds = root.choice("seeds", {"per_point", "common"}, "per_point") == "common";
   const YamlReader method = root.child("method");
   parseMethod(method, s);
   s.objective = root.choice("objective", {"weighted_squares", "multiplicative"}, "weighted_squares") == "multiplicative"

@@ -65,6 +65,7 @@ struct StudySpec {
   /// `value` goes into runs.csv beside the targets.
   std::vector<std::string> otherMeasurements;
   int repeats = 1;
+  bool commonSeeds = false;   ///< seeds: common (every point the same seeds) or per_point (the default)
   StudyMethod method;
   ObjectiveKind objective = ObjectiveKind::WeightedSquares;
   std::string output;         ///< output folder ("" : out/<study file stem>)
@@ -80,7 +81,8 @@ struct StudySpec {
   /// The scenario of a point (base with the values set; output.plots off),
   /// as YAML text.
   std::string scenarioText(const std::vector<double>& values) const;
-  /// The seed of repeat r at point p: repeatSeed(streamSeed(base seed, p), r).
+  /// The seed of repeat r at point p: repeatSeed(streamSeed(base seed, p), r),
+  /// or with common seeds repeatSeed(streamSeed(base seed, 0), r) at every point.
   std::uint64_t runSeed(int point, int repeat) const;
   std::vector<LabValue> labValues() const;
 };

@@ -39,9 +39,20 @@ nlohmann::json studyJson(const StudySpec& s) {
         {{"path", p.path}, {"min", p.min}, {"max", p.max}, {"scale", p.log ? "log" : "linear"}, {"levels", p.levels}});
   for (const auto& t : s.targets) j["targets"].push_back({{"measurement", t.measurement}, {"field", t.field}});
   j["repeats"] = s.repeats;
+  if (s.commonSeeds) j["seeds"] = "common";  // absent for per_point: older study folders keep their digest
   j["method"] = {{"type", s.method.type},       {"levels", s.method.levels},
                  {"points", s.method.points},   {"seed", s.method.seed},
                  {"alpha", s.method.alpha},     {"center_points", s.method.centrePoints}};
+  // What shapes an adaptive method's path; its budget (max_runs,
+  // max_points, tolerances) may grow on --resume to continue it.
+  if (s.method.type == "optimise") {
+    j["method"]["algorithm"] = s.method.algorithm;
+    j["method"]["start"] = s.method.start;
+  } else if (s.method.type == "bayesian") {
+    j["method"]["initial_points"] = s.method.initialPoints;
+    j["method"]["batch"] = s.method.batch;
+    j["method"]["posterior_samples"] = s.method.posteriorSamples;
+  }
   return j;
 }
 
