@@ -36,20 +36,27 @@ def load_json(path):
     return data
 
 
+def read_rows(path, missing_hint=""):
+    """The rows of a CSV file, the header first; a missing, unreadable or
+    empty file is a PlotError naming it (`missing_hint` says what it should be)."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = list(csv.reader(f))
+    except FileNotFoundError:
+        raise PlotError(f"{path}: no such file{missing_hint}") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise PlotError(f"{path}: cannot be read ({e})") from None
+    if not rows:
+        raise PlotError(f"{path}: empty (expected a header line)")
+    return rows
+
+
 def read_csv(path, required=()):
     """The columns of a grist CSV series as a dict name -> numpy array of floats.
 
     `required` names the columns the caller needs; a missing one, a missing
     file or a cell that is not a number is a PlotError naming the file."""
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.reader(f))
-    except FileNotFoundError:
-        raise PlotError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise PlotError(f"{path}: cannot be read ({e})") from None
-    if not rows:
-        raise PlotError(f"{path}: empty (expected a header line)")
+    rows = read_rows(path)
     header = [h.strip() for h in rows[0]]
     for name in required:
         if name not in header:

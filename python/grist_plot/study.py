@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from .common import PlotError, load_json
+from .common import PlotError, load_json, read_rows
 
 # Units of the scenario keys a study usually varies (docs/scenario.md); a
 # parameter whose last key is not here is labelled without a unit.
@@ -143,15 +143,7 @@ def target_label(t):
 def read_runs(path, paths, labels):
     """runs.csv as numpy arrays: 'point', 'repeat', each parameter and each target
     (NaN where a run has no value), and 'folders' (runs/pNNNN_rKK)."""
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.reader(f))
-    except FileNotFoundError:
-        raise PlotError(f"{path}: no such file (is this a grist calibrate study folder?)") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise PlotError(f"{path}: cannot be read ({e})") from None
-    if not rows:
-        raise PlotError(f"{path}: empty (expected a header line)")
+    rows = read_rows(path, " (is this a grist calibrate study folder?)")
     header = rows[0]
     for name in ["point", "repeat"] + list(paths) + list(labels):
         if name not in header:

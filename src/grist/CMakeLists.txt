@@ -57,6 +57,7 @@ add_library(grist_lib STATIC
   io/atomic_file.cpp
   io/append_file.cpp
   io/folder_lock.cpp
+  io/stop_signals.cpp
   io/process_pool.cpp
   io/folder_bundle.cpp
   io/csv_table.cpp

@@ -18,6 +18,7 @@
 #include "grist/io/binary_stream.hpp"
 #include "grist/io/folder_bundle.hpp"
 #include "grist/io/process_pool.hpp"
+#include "grist/io/stop_signals.hpp"
 
 namespace grist::calibrate {
 
@@ -28,8 +29,6 @@ namespace {
 enum Tag : int { kJob = 1, kResult = 2, kStop = 3, kStopped = 4 };
 constexpr useconds_t kPollMicroseconds = 20000;
 
-volatile std::sig_atomic_t gStop = 0;
-extern "C" void onMpiStop(int) { gStop = 1; }
 
 void sendBytes(const std::string& bytes, int to, int tag) {
   if (bytes.size() > static_cast<std::size_t>(INT_MAX))
@@ -97,16 +96,7 @@ MpiSession::~MpiSession() {
 
 bool MpiRunExecutor::execute(const std::vector<RunRequest>& runs,
                              const std::function<bool(std::size_t, const RunOutcome&)>& onDone) {
-  gStop = 0;
-  struct sigaction sa {}, oldInt{}, oldTerm{};
-  sa.sa_handler = onMpiStop;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &oldInt);
-  sigaction(SIGTERM, &sa, &oldTerm);
-  struct Restore {
-    struct sigaction i, t;
-    ~Restore() { sigaction(SIGINT, &i, nullptr), sigaction(SIGTERM, &t, nullptr); }
-  } restore{oldInt, oldTerm};
+  const StopSignals signals;
 
   constexpr std::size_t kIdle = static_cast<std::size_t>(-1);
   std::vector<std::size_t> busy(static_cast<std::size_t>(session_.size()), kIdle);  // run index per rank
@@ -137,7 +127,7 @@ bool MpiRunExecutor::execute(const std::vector<RunRequest>& runs,
     std::fill(busy.begin(), busy.end(), kIdle);
   };
   for (;;) {
-    if (gStop) {
+    if (StopSignals::requested()) {
       // Named here because a worker that died makes mpirun SIGTERM rank 0:
       // this line says which run that worker had.
       for (int r = 1; r < session_.size(); ++r)

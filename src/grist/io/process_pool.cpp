@@ -17,6 +17,7 @@
 
 #include "grist/core/error.hpp"
 #include "grist/io/atomic_file.hpp"
+#include "grist/io/stop_signals.hpp"
 
 extern char** environ;
 
@@ -26,8 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-volatile std::sig_atomic_t gPoolStop = 0;
-extern "C" void onPoolStop(int) { gPoolStop = 1; }
 
 pid_t spawnChild(const ProcessJob& job) {
   ensureDirectory(job.log.parent_path());
@@ -91,16 +90,7 @@ std::string logTail(const fs::path& file) {
 PoolOutcome runProcesses(const std::vector<ProcessJob>& jobs, int parallel,
                          const std::function<bool(std::size_t, const ProcessExit&)>& onExit,
                          const std::function<bool()>& stopRequested) {
-  gPoolStop = 0;
-  struct sigaction sa {}, oldInt{}, oldTerm{};
-  sa.sa_handler = onPoolStop;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &oldInt);
-  sigaction(SIGTERM, &sa, &oldTerm);
-  struct Restore {
-    struct sigaction i, t;
-    ~Restore() { sigaction(SIGINT, &i, nullptr), sigaction(SIGTERM, &t, nullptr); }
-  } restore{oldInt, oldTerm};
+  const StopSignals signals;
 
   PoolOutcome out;
   out.finished.assign(jobs.size(), false);
@@ -113,11 +103,11 @@ PoolOutcome runProcesses(const std::vector<ProcessJob>& jobs, int parallel,
   };
   for (;;) {
     // No new child once Ctrl-C came: it would get the forwarded signal before its handler is set.
-    while (!gPoolStop && !stopping && static_cast<int>(running.size()) < parallel && next < jobs.size()) {
+    while (!StopSignals::requested() && !stopping && static_cast<int>(running.size()) < parallel && next < jobs.size()) {
       running.push_back({spawnChild(jobs[next]), next, std::chrono::steady_clock::now()});
       ++next;
     }
-    if (gPoolStop) stopping = out.interrupted = true;
+    if (StopSignals::requested()) stopping = out.interrupted = true;
     if (running.empty()) break;
     if (!stopping && stopRequested && stopRequested()) stopping = true;
     if (stopping && !forwarded) stopAll();
