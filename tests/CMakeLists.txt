@@ -193,6 +193,9 @@ set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibrati
 add_test(NAME calibration_two_friction_study COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/two_friction_study.sh
                                              $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR}/examples/studies)
 set_tests_properties(calibration_two_friction_study PROPERTIES LABELS calibration TIMEOUT 1200)
+add_test(NAME calibration_one_target_bayesian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/one_target_bayesian.sh
+         $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR}/examples/studies)
+set_tests_properties(calibration_one_target_bayesian PROPERTIES LABELS calibration TIMEOUT 1200)
 # The measurements (issue 11) against closed forms, restarts and bad input.
 grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
 grist_test(test_restitution_drop verification verification/test_restitution_drop.cpp)
