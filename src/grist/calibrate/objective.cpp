@@ -12,8 +12,7 @@ double weightedSquares(const std::vector<double>& y, const std::vector<LabValue>
   double s = 0;
   for (std::size_t t = 0; t < targets.size(); ++t) {
     if (std::isnan(y[t])) return std::numeric_limits<double>::quiet_NaN();
-    const double z = (y[t] - targets[t].value) / targets[t].uncertainty;
-    s += targets[t].weight * z * z;
+    s += weightedSquare(y[t], targets[t]);
   }
   return s;
 }

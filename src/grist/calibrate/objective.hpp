@@ -16,6 +16,12 @@ enum class ObjectiveKind { WeightedSquares, Multiplicative };
 /// The deviation of measured y from target t in uncertainties, |y - lab| / u.
 double normalisedDeviation(double y, const LabValue& t);
 
+/// One target's term of the weighted squares, w ((y - lab) / u)^2.
+inline double weightedSquare(double y, const LabValue& t) {
+  const double z = (y - t.value) / t.uncertainty;
+  return t.weight * z * z;
+}
+
 /// sum_t w_t ((y_t - lab_t) / u_t)^2; NaN if any y_t is NaN.
 double weightedSquares(const std::vector<double>& y, const std::vector<LabValue>& targets);
 

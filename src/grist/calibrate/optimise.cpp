@@ -1,5 +1,7 @@
 #include "grist/calibrate/optimise.hpp"
 
+#include "grist/calibrate/objective.hpp"
+
 #include <cmath>
 #include <exception>
 #include <fmt/format.h>
@@ -62,13 +64,8 @@ void checkOptimiseOptions(const OptimiseOptions& o, std::size_t dimension) {
 double weightedMisfit(const std::vector<double>& values, const std::vector<Target>& targets) {
   double f = 0;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    const Target& g = targets[t];
-    if (std::isnan(values[t])) {
-      f += g.weight * kMissingTargetPenalty;
-    } else {
-      const double r = (values[t] - g.value) / g.uncertainty;
-      f += g.weight * r * r;
-    }
+    // A missing value costs as if it had missed by 10 uncertainties.
+    f += std::isnan(values[t]) ? targets[t].weight * kMissingTargetPenalty : weightedSquare(values[t], targets[t]);
   }
   return f;
 }

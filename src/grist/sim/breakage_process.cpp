@@ -117,8 +117,11 @@ void BreakageProcess::beforeStep() {
   // step. A fragment that touches nothing grows fast, but by at most half
   // its clearance a step, so that it never grows into a contact faster than
   // the base rate (growing into one is energy put in).
-  std::vector<Relaxing*> relaxOf(P.size(), nullptr);
-  std::vector<double> clearance(P.size(), std::numeric_limits<double>::infinity());
+  // Per-sphere scratch kept between steps (not part of the state).
+  std::vector<Relaxing*>& relaxOf = relaxOfScratch_;
+  std::vector<double>& clearance = clearanceScratch_;
+  relaxOf.assign(P.size(), nullptr);
+  clearance.assign(P.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const auto it = relaxing_.find(P.id[i]);
     if (it != relaxing_.end()) relaxOf[i] = &it->second;

@@ -119,6 +119,8 @@ class BreakageProcess {
   long long indexedAtRebuild_ = -1;
   std::size_t indexedSize_ = 0;
   std::vector<std::int64_t> finished_;  ///< fragments whose growth ended this step
+  std::vector<Relaxing*> relaxOfScratch_;   ///< beforeStep: each sphere's relaxing state (not state)
+  std::vector<double> clearanceScratch_;    ///< beforeStep: each sphere's surface gap (not state)
   double grownSinceBuild_ = 0;
   long long grownAtRebuild_ = -1;
   double finesMass_ = 0;
