@@ -67,7 +67,8 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
                    rice_compression rice_lifted_cylinder rice_wedge_hopper corn_drop_weight bonded_maize_kernel
-                   rice_compression_breakage bonded_wheat_kernel)
+                   rice_compression_breakage bonded_wheat_kernel maize_impact_cutting wheat_impact_cutting
+                   barley_impact_cutting)
 foreach(example ${GRIST_EXAMPLES})
   add_test(NAME example_check_${example}
            COMMAND grist check ${PROJECT_SOURCE_DIR}/examples/${example}.yaml)

@@ -85,6 +85,13 @@ TEST(MeasureErrors, WallNamesAMissingWall) {
               {"the piston", "'bin', 'drum', 'lid'", "'lud'", "did you mean 'lid'?"});
 }
 
+TEST(MeasureErrors, LoadCellNamesAMissingWall) {
+  expectError("wall: lid, particles", "wall: lid, load_cell: bn, particles", "measure[1].load_cell",
+              {"the load cell", "'bin', 'drum', 'lid'", "'bn'", "did you mean 'bin'?"});
+  // Where the key belongs: force_displacement only.
+  expectError("name: slide, wall: lid", "name: slide, wall: lid, load_cell: bin", "measure[2].load_cell", {"load_cell"});
+}
+
 TEST(MeasureErrors, WallThatDoesNotMove) {
   expectError("name: slide, wall: lid", "name: slide, wall: bin", "measure[2].wall", {"tilts", "'bin', which does not move"});
   expectError("wall: lid, particles", "wall: drum, particles", "measure[1].wall", {"moves", "'drum', which does not move"});

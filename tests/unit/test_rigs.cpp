@@ -154,6 +154,22 @@ const std::string kCyl = R"(walls:
     diameter: 0.05
 )";
 
+const std::string kCutter = R"(walls:
+  cut:
+    type: rig
+    rig: impact_cutter
+    material: steel
+    base: [0.001, 0.002, 0.003]
+    gap: 0.0015
+    angle: 0.5235987756
+    width: 0.012
+    length: 0.01
+    thickness: 0.004
+    start_height: 0.008
+    speed: 4
+    cut_stage: cut
+)";
+
 // The text with the single line containing `from` replaced by `to` ("" removes it).
 std::string edit(const std::string& text, const std::string& from, const std::string& to) {
   const std::size_t p = text.find(from);
@@ -411,6 +427,51 @@ TEST(Rigs, PistonPressSpeedDriven) {
   expectNear(piston.motion.pose(100.0).translation, {0, 0, -0.02}, 1e-12);  // stops after the stroke
 }
 
+// ------------------------------------------------------------------ impact cutter
+
+// The fixed pad: a box whose top face is z = base.z for x <= base.x (its
+// cutting edge along y at x = base.x); the moving pad: a box whose cutting
+// face is the plane x = base.x + gap and whose lower edge there rises with y
+// at tan(angle) through base.z + start_height at y = base.y; it comes down
+// at `speed` for (start_height + width/2 tan(angle)) / speed by default.
+TEST(Rigs, ImpactCutterPadsAndCut) {
+  const auto ws = expand(kCutter, "cut");
+  ASSERT_EQ(names(ws), (std::vector<std::string>{"cut.fixed_pad", "cut.moving_pad"}));
+  const Wall& fixedPad = part(ws, "cut.fixed_pad");
+  const Wall& moving = part(ws, "cut.moving_pad");
+  ASSERT_TRUE(fixedPad.mesh && moving.mesh);
+  EXPECT_EQ(fixedPad.mesh->triangles.size(), 12u);
+  EXPECT_EQ(moving.mesh->vertices.size(), 8u);
+  EXPECT_TRUE(fixedPad.motion.isStatic());
+  EXPECT_NEAR(fixedPad.boundsMax.x, 0.001, 1e-15);
+  EXPECT_NEAR(fixedPad.boundsMin.x, 0.001 - 0.01, 1e-15);
+  EXPECT_NEAR(fixedPad.boundsMax.z, 0.003, 1e-15);
+  EXPECT_NEAR(fixedPad.boundsMin.z, 0.003 - 0.004, 1e-15);
+  EXPECT_NEAR(fixedPad.boundsMax.y - fixedPad.boundsMin.y, 0.012, 1e-15);
+  const double rise = 0.006 * std::tan(kPi / 6);
+  int onEdge = 0;
+  for (const Vec3& v : moving.mesh->vertices) {
+    EXPECT_GE(v.x, 0.0025 - 1e-15);  // nothing of the moving pad inside the gap
+    if (std::abs(v.x - 0.0025) > 1e-15) continue;
+    const double edge = 0.003 + 0.008 + (v.y - 0.002) * std::tan(kPi / 6);  // the raked edge
+    if (std::abs(v.z - edge) < 1e-12) ++onEdge;
+    else EXPECT_NEAR(v.z, edge + 0.004, 1e-12);  // the top of the cutting face
+  }
+  EXPECT_EQ(onEdge, 2);  // both ends of the cutting edge
+  EXPECT_EQ(moving.motionStage, "cut");
+  expectNear(moving.motion.velocity(1e-4).linear, {0, 0, -4}, 1e-15);
+  const double stroke = 0.008 + rise;  // the default: the edge's top end reaches the fixed pad's top face
+  expectNear(moving.motion.pose(1.0).translation, {0, 0, -stroke}, 1e-12);
+  EXPECT_FALSE(moving.motion.moving(1.01 * stroke / 4));
+  EXPECT_NEAR(moving.boundsMin.z, 0.003 + 0.008 - rise - stroke, 1e-12);  // the domain covers the cut
+
+  // A given stroke; parallel edges (angle 0, the default).
+  const auto wp = expand(edit(edit(kCutter, "    angle: 0.5235987756\n", ""), "    speed: 4\n", "    speed: 4\n    stroke: 0.009\n"), "cut");
+  expectNear(part(wp, "cut.moving_pad").motion.pose(1.0).translation, {0, 0, -0.009}, 1e-12);
+  for (const Vec3& v : part(wp, "cut.moving_pad").mesh->vertices)
+    if (std::abs(v.x - 0.0025) < 1e-15) EXPECT_TRUE(std::abs(v.z - 0.011) < 1e-12 || std::abs(v.z - 0.015) < 1e-12) << v.z;
+}
+
 // ------------------------------------------------------------------ measuring cylinder
 
 TEST(Rigs, MeasuringCylinderHeightFromVolume) {
@@ -451,6 +512,13 @@ TEST(RigErrors, AnglesAreRadians) {
               "walls.hopper.half_angle", {"radians", "found 25", "25 degrees is 0.436332 rad"});
   expectError(edit(kPlate, "max_angle: 0.5", "max_angle: 2"), "plate", "max_angle", "walls.plate.max_angle",
               {"(0, pi/2]"});
+}
+
+TEST(RigErrors, ImpactCutterAngle) {
+  expectError(edit(kCutter, "angle: 0.5235987756", "angle: 30"), "cut", "angle", "walls.cut.angle",
+              {"[0, pi/2)", "found 30", "30 degrees is 0.523599 rad"});
+  expectError(edit(kCutter, "angle: 0.5235987756", "angle: -0.1"), "cut", "angle", "walls.cut.angle", {"[0, pi/2)"});
+  expectError(edit(kCutter, "    gap: 0.0015\n", ""), "cut", "  cut:", "walls.cut.gap", {"the required key 'gap'", "missing"});
 }
 
 TEST(RigErrors, NonPositiveLength) {

@@ -54,8 +54,10 @@ double stiffnessK() {
 double hertzForce(double d) { return stiffnessK() * std::pow(0.5 * d, 1.5); }
 double hertzWork(double d) { return 0.8 * stiffnessK() * std::pow(0.5 * d, 2.5); }
 
-/// The press; `retract`: after the stroke the piston goes back up for half its time.
-nlohmann::json press(bool retract) {
+/// The press; `retract`: after the stroke the piston goes back up for half
+/// its time. Returns measurements.press, or all the measurements when
+/// `extra` (more `measure:` entries) is given.
+nlohmann::json press(bool retract, const std::string& extra = {}) {
   const double T = kD / kV;
   const std::string motion =
       retract ? fmt::format("[{{type: translate, velocity: [0, 0, {v}], stop: {T:.17g}}}, "
@@ -73,15 +75,17 @@ nlohmann::json press(bool retract) {
       "particles:\n  s: {{material: ball, shape: sphere, diameter: {d:.17g}}}\n"
       "walls:\n  plate: {{type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: metal}}\n"
       "  piston: {{type: plane, point: [0, 0, {z:.17g}], normal: [0, 0, -1], material: metal, motion: {motion}}}\n"
+      "  side: {{type: plane, point: [0.015, 0, 0], normal: [-1, 0, 0], material: metal}}\n"
       "insert:\n  - {{particles: s, at: [[0, 0, {r:.17g}]], velocities: [[0, 0, {vc:.17g}]]}}\n"
       "stages:\n  - {{name: press, duration: {end:.17g}}}\n"
-      "measure:\n  - {{type: force_displacement, name: press, wall: piston}}\n",
+      "measure:\n  - {{type: force_displacement, name: press, wall: piston}}\n{extra}",
       fmt::arg("rho", kDensity), fmt::arg("Es", kEs), fmt::arg("nus", kNuS), fmt::arg("Ew", kEw),
       fmt::arg("nuw", kNuW), fmt::arg("d", 2 * kR), fmt::arg("z", 2 * kR), fmt::arg("motion", motion),
-      fmt::arg("r", kR), fmt::arg("vc", -0.5 * kV), fmt::arg("end", retract ? 1.5 * T : T));
+      fmt::arg("r", kR), fmt::arg("vc", -0.5 * kV), fmt::arg("end", retract ? 1.5 * T : T), fmt::arg("extra", extra));
   Simulation sim(parseScenario(yaml, "press.yaml"), RunOptions{"", 1, false, false});
   sim.run();
-  return nlohmann::json::parse(sim.lastResults()).at("measurements").at("press");
+  const nlohmann::json m = nlohmann::json::parse(sim.lastResults()).at("measurements");
+  return extra.empty() ? m.at("press") : m;
 }
 
 }  // namespace
@@ -131,4 +135,26 @@ TEST(ForceDisplacement, ForceDropAfterThePeakIsTheRupture) {
   EXPECT_NEAR(energy / (hertzWork(disp + d0) - hertzWork(d0)), 1.0, 1e-5);
   // The peak of the whole curve is the rupture force's neighbour at the turn, within the resolution.
   EXPECT_NEAR(r.at("value").get<double>() / force, 1.0, 1.5 * resolution / kD * 1.01);
+}
+
+// load_cell: the force is read on another wall, along the piston's travel,
+// as the lab's strain gauge under the fixed pad or plate reads it. The plate
+// carries the sphere's whole load (no gravity, quasi-static): the same
+// Hertz peak F(D) within 1e-5; a wall the sphere never touches (the side
+// plane, 10 mm from the sphere's surface) reads nothing, so its measurement
+// is null with a reason, though the piston it follows pressed.
+TEST(ForceDisplacement, LoadCellReadsTheWallItNames) {
+  const nlohmann::json m = press(false,
+                                 "  - {type: force_displacement, name: cell, wall: piston, load_cell: plate}\n"
+                                 "  - {type: force_displacement, name: untouched, wall: piston, load_cell: side}\n");
+  const nlohmann::json& cell = m.at("cell");
+  ASSERT_TRUE(cell.at("value").is_number()) << cell.dump();
+  const double stroke = kV * cell.at("time").get<double>();
+  std::printf("load cell on the plate: peak %.6e N, F(D) %.6e N (%+.1e); piston %.6e N\n",
+              cell.at("value").get<double>(), hertzForce(stroke), cell.at("value").get<double>() / hertzForce(stroke) - 1,
+              m.at("press").at("value").get<double>());
+  EXPECT_NEAR(cell.at("value").get<double>() / hertzForce(stroke), 1.0, 1e-5);
+  EXPECT_EQ(cell.at("load_cell"), "plate");
+  EXPECT_TRUE(m.at("untouched").at("value").is_null()) << m.at("untouched").dump();
+  EXPECT_TRUE(m.at("untouched").at("reason").is_string());
 }

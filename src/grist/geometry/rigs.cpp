@@ -461,6 +461,74 @@ void pistonPress(Rig& r) {
   }
 }
 
+// Two impact pads that cut a grain like the blades of a guillotine shear
+// (seed 002 Fig. 5-6: pads l = 1.5 mm apart at alpha = 30 deg, the moving pad
+// at 4 m/s). The paper shows the pads only in a scheme; grist takes l as the
+// clearance between the pads' cutting faces and alpha as the angle between
+// their cutting edges (the rake of the moving pad's edge, so the cut runs
+// along the edge as the pad comes down, as the edges of pads on two discs
+// cross at an angle). The fixed pad's top face is the plane z = base.z for
+// x <= base.x, its cutting edge along y; the moving pad's cutting face is the
+// plane x = base.x + gap, its edge at height base.z + start_height + y tan
+// alpha, coming down along -z.
+void impactCutter(Rig& r) {
+  const YamlReader& n = r.node;
+  const Vec3 base = n.vec3("base", {0, 0, 0});
+  const double gap = positive(n, "gap"), width = positive(n, "width"), len = positive(n, "length");
+  const double thick = n.positive("thickness", len);
+  const double h0 = positive(n, "start_height");
+  double alpha = 0;
+  if (n.has("angle")) {
+    const YamlReader c = n.child("angle");
+    alpha = c.asNumber();
+    if (!(alpha >= 0 && alpha < kPi / 2)) {
+      const std::string hint = alpha >= kPi / 2 && alpha < 90
+                                   ? fmt::format("angles are in radians: {} degrees is {:.6g} rad", alpha, alpha * kPi / 180)
+                                   : std::string{};
+      c.fail("an angle in radians in [0, pi/2)", fmt::format("{}", alpha), hint);
+    }
+  }
+  const double v = positive(n, "speed");
+  const double rise = 0.5 * width * std::tan(alpha);  // edge height from its middle to its ends
+  // Default stroke: until the highest point of the moving edge reaches the
+  // fixed pad's top face, so the cut has passed the whole edge.
+  const double stroke = n.positive("stroke", h0 + rise);
+  const std::string st = stage(n, "cut_stage");
+
+  const double hy = 0.5 * width;
+  auto boxMesh = [](const Vec3 c[8]) {
+    // c[0..3]: the bottom face, c[4..7]: the top face above them, in the same
+    // order round the edge; the faces' normals point out of the box.
+    MeshBuilder m;
+    m.quad(c[0], c[3], c[2], c[1]);  // bottom
+    m.quad(c[4], c[5], c[6], c[7]);  // top
+    m.quad(c[0], c[1], c[5], c[4]);
+    m.quad(c[1], c[2], c[6], c[5]);
+    m.quad(c[2], c[3], c[7], c[6]);
+    m.quad(c[3], c[0], c[4], c[7]);
+    return m;
+  };
+  {
+    const double x0 = base.x - len, x1 = base.x, z0 = base.z - thick, z1 = base.z;
+    const Vec3 c[8] = {{x0, base.y - hy, z0}, {x1, base.y - hy, z0}, {x1, base.y + hy, z0}, {x0, base.y + hy, z0},
+                       {x0, base.y - hy, z1}, {x1, base.y - hy, z1}, {x1, base.y + hy, z1}, {x0, base.y + hy, z1}};
+    setMesh(r.add("fixed_pad", "mesh"), boxMesh(c));
+  }
+  {
+    const double x0 = base.x + gap, x1 = x0 + len;
+    const double zlo = base.z + h0 - rise, zhi = base.z + h0 + rise;  // edge heights at y - hy and y + hy
+    const Vec3 c[8] = {{x0, base.y - hy, zlo},         {x1, base.y - hy, zlo},         {x1, base.y + hy, zhi},
+                       {x0, base.y + hy, zhi},         {x0, base.y - hy, zlo + thick}, {x1, base.y - hy, zlo + thick},
+                       {x1, base.y + hy, zhi + thick}, {x0, base.y + hy, zhi + thick}};
+    Wall& p = r.add("moving_pad", "mesh");
+    setMesh(p, boxMesh(c));
+    const double t = travelTime(n, "speed", "stroke", stroke, v, "m");
+    p.motion = translate({0, 0, -v}, t);
+    p.motionStage = st;
+    growBySweep(p, t);
+  }
+}
+
 // Cylinder of a given volume for the bulk density, rho_B = (m2 - m1) / V
 // (seed 001, eq. 3): height 4 V / (pi D^2), closed at the bottom.
 void measuringCylinder(Rig& r) {
@@ -483,7 +551,7 @@ void measuringCylinder(Rig& r) {
 const std::vector<std::string>& rigNames() {
   static const std::vector<std::string> names = {"lifted_cylinder", "wedge_hopper",  "conical_hopper",
                                                  "rotating_drum",   "tilting_plate", "piston_press",
-                                                 "measuring_cylinder"};
+                                                 "measuring_cylinder", "impact_cutter"};
   return names;
 }
 
@@ -500,6 +568,7 @@ std::vector<Wall> expandRig(const YamlReader& node, const std::string& name) {
   else if (which == "rotating_drum") rotatingDrum(r);
   else if (which == "tilting_plate") tiltingPlate(r);
   else if (which == "piston_press") pistonPress(r);
+  else if (which == "impact_cutter") impactCutter(r);
   else measuringCylinder(r);
   node.finish();
   return std::move(r.walls);

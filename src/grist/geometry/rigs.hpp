@@ -15,6 +15,7 @@
 //   tilting_plate       plate                           (seed 000, eq. 1)
 //   piston_press        plate, piston, die              (seed 001, Fig. 7a)
 //   measuring_cylinder  cylinder                        (seed 001, eq. 3)
+//   impact_cutter       fixed_pad, moving_pad           (seed 002, Fig. 5-6)
 // Optional parts are left out when switched off (plate: false, no lifters...).
 #pragma once
 #include <string>

@@ -9,6 +9,10 @@
 // below (1 - drop_fraction) x that peak; the rupture energy is W from
 // contact to rupture (seed 000 eq. 5), per unit mass of the followed grains
 // (eq. 6). Without a drop, the energy is that up to the end of the curve.
+// With `load_cell`, F is the force the grains put on that wall along u,
+// F = F_cell . u: the lab reads the force on the fixed pad or plate (seed
+// 002's strain gauge under the fixed carriage), which differs from the
+// moving wall's by the grains' inertia in a fast test.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -25,6 +29,9 @@ class ForceDisplacement final : public Measurement {
  public:
   ForceDisplacement(const MeasureSpec& s, const Simulation& sim) : Measurement(s) {
     wall_ = measuredWall(sim.scenario(), s.wall);  // checkMeasureReferences found it
+    const auto& walls = sim.scenario().walls;
+    for (std::size_t k = 0; k < walls.size(); ++k)
+      if (!s.loadCell.empty() && walls[k].name == s.loadCell) cell_ = static_cast<int>(k);
     double d = 0;
     for (const auto& t : sim.scenario().templates) d = std::max(d, t.maxElementDiameter());
     resolution_ = 1e-4 * d;
@@ -38,7 +45,7 @@ class ForceDisplacement final : public Measurement {
     if (wall.driven) u_ = wall.driven->axis;
     else if (norm(ws.velocity.linear) > 0) u_ = ws.velocity.linear / norm(ws.velocity.linear);
     const double travel = sim.wallTravel(wall_);
-    const double f = -dot(ws.force, u_);
+    const double f = cell_ >= 0 ? dot(sim.wallState(cell_).force, u_) : -dot(ws.force, u_);
     // The grains' mass as the press first finds them: a grain that breaks
     // (breakage:) is gone by the end, its energy per mass still its own.
     if (!(mass_ > 0)) mass_ = mass(sim);
@@ -56,6 +63,7 @@ class ForceDisplacement final : public Measurement {
     std::vector<double> d = d_, f = f_, w = w_;
     if (started_ && (d.empty() || d.back() != lastTravel_)) d.push_back(lastTravel_), f.push_back(lastForce_), w.push_back(work_);
     nlohmann::json r = {{"unit", "N"}, {"wall", spec().wall}, {"curve", "measurements/" + spec().name + "_curve.csv"}};
+    if (cell_ >= 0) r["load_cell"] = spec().loadCell;
     const double threshold = spec().contactForce > 0 ? spec().contactForce : 1e-3 * peak_;
     std::size_t c = 0;
     while (c < f.size() && !(f[c] > threshold)) ++c;
@@ -138,6 +146,7 @@ class ForceDisplacement final : public Measurement {
   }
 
   int wall_ = 0;
+  int cell_ = -1;  ///< the load cell's wall index, -1 = the moving wall's own force
   double resolution_ = 0;
   Vec3 u_{0, 0, -1};
   bool started_ = false;

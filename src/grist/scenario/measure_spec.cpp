@@ -141,6 +141,10 @@ MeasureSpec parseMeasure(const YamlReader& r) {
     if (m.dropFraction >= 1)
       r.failKey("drop_fraction", "a fraction between 0 and 1", fmt::format("{}", m.dropFraction));
     m.contactForce = r.positive("contact_force", 0.0);
+    if (r.has("load_cell")) {
+      m.whereLoadCell = r.locationOf("load_cell");
+      m.loadCell = r.string("load_cell");
+    }
   }
   if (t == "product_size") {
     const YamlReader sv = r.child("sieves");
@@ -190,8 +194,7 @@ int measuredWall(const Scenario& s, const std::string& name) {
 void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
   if (!m.at.empty()) checkStage(m.at, m.whereAt, s);
   if (!m.fromStage.empty()) checkStage(m.fromStage, m.whereStage, s);
-  auto wallNamed = [&](const std::string& name, const SourceLocation& where, const char* what) -> const Wall& {
-    if (const int k = measuredWall(s, name); k >= 0) return s.walls[static_cast<std::size_t>(k)];
+  auto noSuchWall = [&](const std::string& name, const SourceLocation& where, const char* what) {
     std::vector<std::string> names;
     for (const auto& w : s.walls) names.push_back(w.name);
     std::string list;
@@ -199,6 +202,11 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
     const std::string near = closestWord(name, names);
     throw Error(where, fmt::format("the name of {} among the walls ({})", what, list.empty() ? "none" : list),
                 fmt::format("'{}'", name), near.empty() ? std::string{} : fmt::format("did you mean '{}'?", near));
+  };
+  auto wallNamed = [&](const std::string& name, const SourceLocation& where, const char* what) -> const Wall& {
+    if (const int k = measuredWall(s, name); k >= 0) return s.walls[static_cast<std::size_t>(k)];
+    noSuchWall(name, where, what);
+    return s.walls.front();  // not reached: noSuchWall throws
   };
   if (!m.drumWall.empty()) {
     const Wall& w = wallNamed(m.drumWall, m.whereWall, "the drum");
@@ -217,6 +225,12 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
   if (m.type == "force_displacement") {
     const Wall& w = wallNamed(m.wall, m.whereWall, "the piston");
     if (!w.isMoving()) throw Error(m.whereWall, "a wall that moves (a motion or a driven piston)", fmt::format("'{}', which does not move", w.name));
+    if (!m.loadCell.empty()) {
+      // The load cell is named in full (`cutter.fixed_pad`): a rig's name
+      // alone would pick its moving part, which is `wall` already.
+      if (std::none_of(s.walls.begin(), s.walls.end(), [&](const Wall& c) { return c.name == m.loadCell; }))
+        noSuchWall(m.loadCell, m.whereLoadCell, "the load cell (a rig's part by its full name)");
+    }
   }
   // Particle ids are given in insertion order from 0; they must be planned.
   if (!m.particleIds.empty()) {

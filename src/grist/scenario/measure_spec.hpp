@@ -59,6 +59,8 @@ struct MeasureSpec {
   std::vector<long long> particleIds;  ///< the grains followed; empty = every grain
   std::optional<Vec3> normal;          ///< restitution: impact normal (default: against gravity)
   std::string wall;                    ///< sliding_angle: the plate; force_displacement: the piston
+  std::string loadCell;                ///< force_displacement: the wall whose force is read ("" = `wall`)
+  SourceLocation whereLoadCell;
   double displacementThreshold = 0;    ///< sliding_angle: m relative to the plate (0 = 5 % of the grain size)
   double rotationThreshold = 0.5;      ///< sliding_angle: rad rolled relative to the plate
   double dropFraction = 0.3;           ///< force_displacement: a drop below (1 - this) x the peak so far is rupture
