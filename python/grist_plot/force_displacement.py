@@ -38,7 +38,9 @@ def plot(outdir, plots_dir, scenario, name, entry):
         e_text = f"{e_json:.4g}" if e_json is not None else f"{energy:.4g}"
         ax.fill_between(d, 0, f, color="C0", alpha=0.2,
                         label=f"energy to {'rupture' if rupture else 'the end'} {e_text} J")
-        ax.plot(c["displacement"], c["force"], "-", color="C0", label="force on the wall")
+        cell = entry.get("load_cell")
+        where = f"on the load cell {cell}" if isinstance(cell, str) else f"on {entry.get('wall', 'the wall')}"
+        ax.plot(c["displacement"], c["force"], "-", color="C0", label=f"force {where}")
     peak, dpeak = number(entry, "value"), number(entry, "peak_displacement")
     if peak is not None and dpeak is not None:
         ax.plot([dpeak], [peak], "^", color="C1", ms=8, label=f"peak {peak:.4g} N")
