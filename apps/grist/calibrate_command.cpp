@@ -19,12 +19,57 @@
 #include "grist/core/error.hpp"
 #include "grist/core/thread_policy.hpp"
 #include "grist/io/atomic_file.hpp"
+#include "grist/scenario/scenario.hpp"
+#include "grist/sim/simulation.hpp"
 #include "plot_command.hpp"
 #include "repeat_command.hpp"
 
 namespace grist {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// `--check`: what `grist check` does to one scenario, done to every point's
+/// scenario the study will run (a design's points; an optimiser's or
+/// sampler's two corners, every parameter at its minimum and every one at
+/// its maximum, since its points are chosen as the runs come back). loadStudy
+/// has parsed them already; the derived numbers (time step, domain, cells)
+/// are what a `grist run` computes next, so a point refused there is refused
+/// here too. Writes no folder, starts no run.
+int checkStudy(const calibrate::StudySpec& spec) {
+  using namespace grist::calibrate;
+  const bool design = spec.method.isDesign();
+  std::vector<UnitPoint> check = design ? spec.designPoints() : std::vector<UnitPoint>{};
+  if (!design) {
+    check.emplace_back(spec.parameters.size(), 0.0);
+    check.emplace_back(spec.parameters.size(), 1.0);
+  }
+  for (std::size_t p = 0; p < check.size(); ++p) {
+    const std::vector<double> v = spec.values(check[p]);
+    try {
+      (void)Simulation::derive(parseScenario(spec.scenarioText(v), spec.baseFile));
+    } catch (const Error& e) {
+      std::string at;
+      for (std::size_t i = 0; i < v.size(); ++i) at += fmt::format("{}{} = {}", i ? ", " : "", spec.parameters[i].path, v[i]);
+      throw Error(SourceLocation{spec.file, 0, "parameters"}, "parameter ranges the base scenario accepts",
+                  fmt::format("at point {} ({}) the scenario is refused: {}", p, at, e.what()));
+    }
+  }
+  if (design) {
+    std::printf("study ok: %s, %zu points x %d repeats = %zu runs\n", spec.method.type.c_str(), check.size(), spec.repeats,
+                check.size() * static_cast<std::size_t>(spec.repeats));
+  } else {
+    // optimise: max_runs counts evaluations, each of `repeats` runs
+    // (docs/calibrate_methods.md); bayesian: max_points likewise.
+    const int evaluations = spec.method.type == "optimise" ? spec.method.maxRuns : spec.method.maxPoints;
+    std::printf("study ok: %s, at most %d points x %d repeats = %d runs (scenarios checked at the corners of the box)\n",
+                spec.method.type.c_str(), evaluations, spec.repeats, evaluations * spec.repeats);
+  }
+  return 0;
+}
+
+}  // namespace
 
 int runCalibrate(const CalibrateRequest& r) {
   using namespace grist::calibrate;
@@ -46,6 +91,7 @@ int runCalibrate(const CalibrateRequest& r) {
   if (r.jobs) jobs = static_cast<int>(parseWhole(*r.jobs, "--jobs", 1, 1000000, "a whole number of processes, 1 or more"));
   const std::string threads = r.threads ? std::to_string(parseThreadCount(*r.threads)) : std::string("1");
   const StudySpec spec = loadStudy(r.file);
+  if (r.check) return checkStudy(spec);
   const fs::path dir = !r.out.empty()          ? fs::path(r.out)
                        : !spec.output.empty()  ? fs::path(spec.output)
                                                : fs::path("out") / fs::path(spec.file).stem();

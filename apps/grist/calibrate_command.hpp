@@ -1,4 +1,4 @@
-// `grist calibrate STUDY.yaml [--out DIR] [--jobs N] [--resume] [--threads T]`
+// `grist calibrate STUDY.yaml [--out DIR] [--jobs N] [--resume] [--threads T] [--check]`
 // (docs/calibrate.md): runs a study's design as `grist run` processes and
 // writes DIR/calibration.json and DIR/response_surfaces.csv.
 #pragma once
@@ -14,6 +14,7 @@ struct CalibrateRequest {
   std::optional<std::string> threads;///< --threads text of each run (default 1)
   bool resume = false;
   bool quiet = false;
+  bool check = false;                ///< --check: validate the study and every point's scenario, run nothing
   std::string argv0;
 };
 

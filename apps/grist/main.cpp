@@ -240,6 +240,7 @@ int main(int argc, char** argv) {
   calCmd->add_option("--threads", calThreads, "OpenMP threads of each run (default 1)");
   calCmd->add_flag("--resume", cal.resume, "continue the study in the folder, without redoing finished runs");
   calCmd->add_flag("--quiet", cal.quiet, "no progress lines");
+  calCmd->add_flag("--check", cal.check, "validate the study and every point's scenario, print the number of runs, run nothing");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -164,5 +164,24 @@ method: {type: bayesian, initial_points: 12, max_points: 8}"
 bad bbk "box_behnken with 3 to 7 parameters" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
 $T
 method: {type: box_behnken}"
+bad seeds "one of: per_point, common, found 'sometimes'" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 0.9}]
+$T
+$M
+seeds: sometimes"
+grep -q "seeds.yaml:5: key 'seeds'" seeds.log || fail "seeds: the message does not name line 5 and key seeds: $(cat seeds.log)"
 expect_bad jobs "--jobs" "$study" --out j --jobs 0
+
+# --check: the study parsed and every point's scenario validated, the number
+# of runs printed, nothing run and no folder made; bad input still exits 2.
+"$grist" calibrate "$study" --out chk --check > chk.log 2>&1 || fail "--check: $(cat chk.log)"
+grep -q "grid, 5 points x 1 repeats = 5 runs" chk.log || fail "--check does not count the runs: $(cat chk.log)"
+[[ -e chk ]] && fail "--check made the study folder"
+"$grist" calibrate "$opt" --out chkopt --check > chkopt.log 2>&1 || fail "--check optimise: $(cat chkopt.log)"
+grep -q "optimise, at most 15 points x 1 repeats = 15 runs" chkopt.log || fail "--check optimise: $(cat chkopt.log)"
+[[ -e chkopt ]] && fail "--check made the optimise study's folder"
+printf 'base: %s\n%s\n' "$studies/sphere_drop.yaml" "parameters: [{path: 'interactions[glass,glass].restitution', min: 0.3, max: 1.5}]
+$T
+$M" > chkbad.yaml
+expect_bad chkbad "the scenario is refused" chkbad.yaml --out chkbad_out --check
+[[ -e chkbad_out ]] && fail "--check of a refused study made its folder"
 echo PASS
