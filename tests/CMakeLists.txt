@@ -196,6 +196,12 @@ set_tests_properties(calibration_two_friction_study PROPERTIES LABELS calibratio
 add_test(NAME calibration_one_target_bayesian COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/one_target_bayesian.sh
          $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR}/examples/studies)
 set_tests_properties(calibration_one_target_bayesian PROPERTIES LABELS calibration TIMEOUT 1200)
+# One friction from a heap angle (issue 13, acceptance 2): BOBYQA recovers
+# the static friction 0.40 +/- 0.03 of a 6,000-bead heap from its angle in at
+# most 30 runs (docs/calibrate.md); about a minute a run on one core.
+add_test(NAME calibration_sphere_heap_optimise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sphere_heap_optimise.sh
+         $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR}/examples/studies)
+set_tests_properties(calibration_sphere_heap_optimise PROPERTIES LABELS calibration TIMEOUT 2700)
 # The measurements (issue 11) against closed forms, restarts and bad input.
 grist_test(test_sliding_angle verification verification/test_sliding_angle.cpp)
 grist_test(test_restitution_drop verification verification/test_restitution_drop.cpp)
