@@ -28,6 +28,13 @@
 # 0.01 (a step of about 0.004 in friction, a tenth of the +/- 0.03 asked);
 # ftol_abs 0, so the stop does not depend on the uncertainty's scale. About
 # 50 s a run on one core (measured), 25 min for 30 runs.
+#
+# MEASURED: THIS STUDY DOES NOT YET MEET THE ACCEPTANCE. It stopped at
+# 0.3565 after 27 runs (9 points, stopped by xtol_rel), 0.044 off: the
+# three-seed mean is flat within its wobble from 0.33 to 0.39
+# (25.1-25.9 deg) and still wobbles by 0.7 deg between frictions 0.001
+# apart; docs/calibrate.md says why and what would fix it (a heap measure
+# that averages over the whole heap instead of its highest bead).
 base: sphere_heap.yaml
 parameters:
   - {path: "interactions[glass,glass].static_friction", min: 0.1, max: 0.9}

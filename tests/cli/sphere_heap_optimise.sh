@@ -7,7 +7,9 @@
 # 0.40 +/- 0.03 from that angle in at most 30 runs. Asserted from
 # calibration.json (the optimiser's best point) and runs.csv (every run it
 # started, one a line). Label calibration (opt-in): about 50 s a run on one
-# core, up to 30 runs.
+# core, up to 30 runs. At present it FAILS (the study stops at about 0.356:
+# docs/calibrate.md, "Example: one friction from a heap angle", says why);
+# the assertion is the issue's, not loosened to pass.
 set -u
 grist=$(realpath "${1:?usage: sphere_heap_optimise.sh path/to/grist examples/studies}")
 studies=$(realpath "${2:?}")
