@@ -9,13 +9,16 @@
 # and its arctan(2h/D) (the field angle_from_height, the comminution-software
 # paper's eq. 4), which the study fits.
 #
-# Chosen so that the angle rises with the sliding friction through 0.4
-# (docs/calibrate.md, "Example: one friction from a heap angle", has the
-# scans that led here):
+# Chosen, of the variants tried, for the steepest rise of the angle with the
+# sliding friction near 0.4 (docs/calibrate.md, "Example: one friction from
+# a heap angle", has the scans). Not steep enough yet: one seed gives
+# arctan(2h/D) 25.4, 26.4, 26.8 deg at 0.35, 0.40, 0.45, but the mean of
+# three seeds is flat from 0.33 to 0.39 (25.1-25.9 deg) within its wobble,
+# so the optimise study misses 0.40 +/- 0.03.
 # - rolling friction 0.8 (constant torque): with 0.05-0.2 the angle is flat
 #   above a sliding friction of about 0.3 (the heap fails by rolling); with
-#   mu_r >= mu_s a contact slides before it rolls, and the angle follows the
-#   sliding friction up to about 0.45;
+#   mu_r >= mu_s a contact slides before it rolls, and (one seed) the angle
+#   rises with the sliding friction up to about 0.45;
 # - the plate is glass, the beads' own pair, so the sliding friction acts on
 #   the base as well; on a rough plate (friction 1.0) the angle was already
 #   flat from 0.4 to 0.5;
