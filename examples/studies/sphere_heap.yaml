@@ -5,16 +5,17 @@
 # a smaller scale: the beads are dropped into a 40 mm tube standing on the
 # plate, settle into a bed about 35 mm deep, and the tube is lifted at
 # 50 mm/s so they run out under its rim into a heap about 21 mm high and
-# 85 mm across. Measured: the heap's angle (`repose_angle`, 48 half-planes)
-# and its arctan(2h/D) (the field angle_from_height, the comminution-software
-# paper's eq. 4), which the study fits.
+# 85 mm across. Measured: the heap's angle (`repose_angle`, 48 half-planes),
+# its arctan(2h/D) (the field angle_from_height, the comminution-software
+# paper's eq. 4) and the angle from its mass moments (angle_from_moments),
+# which the study fits.
 #
 # Chosen, of the variants tried, for the steepest rise of the angle with the
 # sliding friction near 0.4 (docs/calibrate.md, "Example: one friction from
-# a heap angle", has the scans). Not steep enough yet: one seed gives
-# arctan(2h/D) 25.4, 26.4, 26.8 deg at 0.35, 0.40, 0.45, but the mean of
-# three seeds is flat from 0.33 to 0.39 (25.1-25.9 deg) within its wobble,
-# so the optimise study misses 0.40 +/- 0.03.
+# a heap angle", has the scans). arctan(2h/D) is not smooth enough: the mean
+# of three seeds is flat from 0.33 to 0.39 (25.1-25.9 deg) within its
+# wobble; the angle from the moments rises smoothly through 0.4 (three-seed
+# means 27.2, 27.9, 28.5, 28.7 deg at 0.33, 0.36, 0.39, 0.40).
 # - rolling friction 0.8 (constant torque): with 0.05-0.2 the angle is flat
 #   above a sliding friction of about 0.3 (the heap fails by rolling); with
 #   mu_r >= mu_s a contact slides before it rolls, and (one seed) the angle

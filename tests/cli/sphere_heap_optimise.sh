@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
 # Issue 13, acceptance 2: examples/studies/sphere_heap_optimise.yaml
 # (docs/calibrate.md, "Example: one friction from a heap angle"). The
-# lifted-cylinder heap's arctan(2h/D) was measured at static friction 0.40,
+# lifted-cylinder heap's angle from its mass moments was measured at static friction 0.40,
 # the mean over the study's three common seeds; BOBYQA, started at 0.25 in
 # the range 0.1-0.9 with rolling friction fixed at 0.8, must recover
 # 0.40 +/- 0.03 from that angle in at most 30 runs. Asserted from
 # calibration.json (the optimiser's best point) and runs.csv (every run it
 # started, one a line). Label calibration (opt-in): about 50 s a run on one
-# core, up to 30 runs. At present it FAILS (the study stops at about 0.356:
-# docs/calibrate.md, "Example: one friction from a heap angle", says why);
-# the assertion is the issue's, not loosened to pass.
+# core, up to 30 runs. Measured: 0.3924 in 30 runs (docs/calibrate.md,
+# "Example: one friction from a heap angle"); the assertion is the issue's.
 set -u
 grist=$(realpath "${1:?usage: sphere_heap_optimise.sh path/to/grist examples/studies}")
 studies=$(realpath "${2:?}")

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "grist/analysis/repose_angle.hpp"
@@ -54,6 +55,32 @@ TEST(ReposeAngle, ConesAt20_30_40DegWithTheAxisFound) {
     EXPECT_GE(a.baseDiameter, 2 * (kBase - toe));
     EXPECT_NEAR(a.angleFromHeight, std::atan(2 * a.height / a.baseDiameter) * 180 / kPi, 1e-9);
     EXPECT_NEAR(a.angleFromHeight, theta, 2.5);  // the truncated toe and apex: within a few grains
+  }
+}
+
+// The cone with the heap's mass moments: a solid cone of slope theta has
+// z_c = H/4 and <r^2> = 3 R^2/10 (integrals over its discs), so
+// atan(4 z_c / sqrt(10/3 <r^2>)) = theta. A cone filled with close-packed
+// spheres of r = R/100 (about 50,000, every centre at least r inside the
+// cone) returns 20, 30 and 40 deg within 0.5 deg; z_c within 2 r of H/4
+// and the rms radius within 2 r of sqrt(3/10) R (the skin of partly empty
+// space one grain deep along the surface and the floor).
+TEST(ReposeAngle, AngleFromTheMassMomentsOfAFilledCone) {
+  const double R = 0.02, r = R / 100;
+  for (double theta : {20.0, 30.0, 40.0}) {
+    const double th = rad(theta), H = R * std::tan(th);
+    ParticleStore p;
+    synthetic::closePackedLayers(p, r, R, H, kUpright, [&](double x, double y, double z) {
+      // Centre at least r inside: below the cone surface shifted in by r / cos(theta).
+      return z + r / std::cos(th) <= (R - std::hypot(x, y)) * std::tan(th);
+    });
+    ASSERT_GT(p.size(), 10000u);
+    const ReposeAngle a = reposeAngle(p, kUpright.gravity(), {});
+    std::printf("cone %.0f deg, %zu spheres: angle from moments %.3f deg, z_c %.4g (H/4 %.4g), rms r %.4g (%.4g)\n",
+                theta, p.size(), a.angleFromMoments, a.centroidHeight, H / 4, a.radialRms, std::sqrt(0.3) * R);
+    EXPECT_NEAR(a.angleFromMoments, theta, 0.5);
+    EXPECT_NEAR(a.centroidHeight, H / 4, 2 * r);
+    EXPECT_NEAR(a.radialRms, std::sqrt(0.3) * R, 2 * r);
   }
 }
 

@@ -123,6 +123,26 @@ ReposeAngle reposeAngle(const ParticleStore& p, const Vec3& gravity, const Repos
   }
   res.axis = centre + (res.base - dot(centre, F.up)) * F.up;
 
+  // The mass moments about the axis and above the base (ReposeAngle).
+  {
+    double total = 0, zSum = 0, r2Sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = weight ? (*weight)[i] : p.mass[i];
+      const Vec3 off = p.position[i] - centre;
+      const double up = dot(off, F.up);
+      total += w;
+      zSum += w * (height(i) - res.base);
+      r2Sum += w * (norm2(off) - up * up);
+    }
+    if (total > 0) {
+      res.centroidHeight = zSum / total;
+      res.radialRms = std::sqrt(std::max(0.0, r2Sum / total));
+      if (res.radialRms > 0)
+        res.angleFromMoments =
+            std::atan(4 * res.centroidHeight / std::sqrt(10.0 / 3.0 * res.radialRms * res.radialRms)) * 180.0 / kPi;
+    }
+  }
+
   const double meanDiameter = diameterSum / static_cast<double>(n);
   const double bin = o.binWidth > 0 ? o.binWidth : meanDiameter;
   const int K = o.halfPlanes;

@@ -2,7 +2,8 @@
 // surface in K vertical half-planes through the heap axis, a straight line
 // fitted to each between two heights, the mean and spread of their angles
 // (seed 003 eq. 3, arctan|k| of a linear fit of the heap's slope boundary),
-// and beside it the geometric arctan(2h/D) of seed 001 eq. 4.
+// and beside it the geometric arctan(2h/D) of seed 001 eq. 4 and the angle
+// of the cone with the heap's mass moments.
 // docs/physics.md "Measurements" gives the method and its defaults.
 #pragma once
 #include <optional>
@@ -47,6 +48,14 @@ struct ReposeAngle {
   double height = 0;         ///< m, highest sphere top above the base
   double baseDiameter = 0;   ///< m, twice the mean over half-planes of the outermost surface point's r
   double angleFromHeight = 0;  ///< deg, atan(2 height / baseDiameter) (seed 001 eq. 4)
+  /// The cone with the heap's mass moments: a solid cone of height H and base
+  /// radius R has its mass centre H/4 above the base and a mean squared
+  /// distance from the axis of 3 R^2 / 10, so the heap's z_c and <r^2> give
+  /// tan(angle) = 4 z_c / sqrt(10/3 <r^2>). Every grain counts, so it moves
+  /// smoothly with the heap (the apex and the toe are one grain each).
+  double centroidHeight = 0;   ///< m, z_c: the mass centre above the base
+  double radialRms = 0;        ///< m, sqrt(<r^2>) about the axis, mass-weighted
+  double angleFromMoments = 0; ///< deg, atan(4 z_c / sqrt(10/3 <r^2>))
   double base = 0;             ///< m along up (the frame's up coordinate of the floor)
   Vec3 axis;                   ///< the axis point used, on the base level
   std::vector<HalfPlaneProfile> planes;

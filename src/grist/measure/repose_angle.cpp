@@ -44,7 +44,10 @@ class ReposeAngleMeasurement final : public Measurement {
                         {"base", a.base},
                         {"height", a.height},
                         {"base_diameter", a.baseDiameter},
-                        {"angle_from_height", a.angleFromHeight}};
+                        {"angle_from_height", a.angleFromHeight},
+                        {"centroid_height", a.centroidHeight},
+                        {"radial_rms", a.radialRms},
+                        {"angle_from_moments", a.angleFromMoments}};
     nlohmann::json planes = nlohmann::json::array();
     std::string csv = "half_plane,azimuth,r,z,fitted\n";
     for (std::size_t k = 0; k < a.planes.size(); ++k) {
