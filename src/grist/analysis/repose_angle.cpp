@@ -138,8 +138,7 @@ ReposeAngle reposeAngle(const ParticleStore& p, const Vec3& gravity, const Repos
       res.centroidHeight = zSum / total;
       res.radialRms = std::sqrt(std::max(0.0, r2Sum / total));
       if (res.radialRms > 0)
-        res.angleFromMoments =
-            std::atan(4 * res.centroidHeight / std::sqrt(10.0 / 3.0 * res.radialRms * res.radialRms)) * 180.0 / kPi;
+        res.angleFromMoments = std::atan(4 * res.centroidHeight / (std::sqrt(10.0 / 3.0) * res.radialRms)) * 180.0 / kPi;
     }
   }
 

@@ -107,18 +107,19 @@ void growBySweep(Wall& w, double tEnd) {
 
 double positive(const YamlReader& n, const std::string& key) { return n.positive(key); }
 
-// An angle in radians in (0, hi] (or (0, hi) when open). A value that only
-// makes sense in degrees gets a hint.
+// An angle in radians in (0, hi] (or (0, hi) when open; from 0 itself when
+// zeroAllowed). A value that only makes sense in degrees gets a hint.
 double angle(const YamlReader& n, const std::string& key, double hi, bool open, const char* hiText,
-             const double* dflt = nullptr) {
+             const double* dflt = nullptr, bool zeroAllowed = false) {
   if (dflt && !n.has(key)) return *dflt;
   const YamlReader c = n.child(key);
   const double v = c.asNumber();
-  if (!(v > 0 && (open ? v < hi : v <= hi))) {
+  if (!((zeroAllowed ? v >= 0 : v > 0) && (open ? v < hi : v <= hi))) {
     const std::string hint =
         v > hi && v <= 360 ? fmt::format("angles are in radians: {} degrees is {:.6g} rad", v, v * kPi / 180)
                            : std::string{};
-    c.fail(fmt::format("an angle in radians in (0, {}{}", hiText, open ? ")" : "]"), fmt::format("{}", v), hint);
+    c.fail(fmt::format("an angle in radians in {}0, {}{}", zeroAllowed ? "[" : "(", hiText, open ? ")" : "]"),
+           fmt::format("{}", v), hint);
   }
   return v;
 }
@@ -477,17 +478,8 @@ void impactCutter(Rig& r) {
   const double gap = positive(n, "gap"), width = positive(n, "width"), len = positive(n, "length");
   const double thick = n.positive("thickness", len);
   const double h0 = positive(n, "start_height");
-  double alpha = 0;
-  if (n.has("angle")) {
-    const YamlReader c = n.child("angle");
-    alpha = c.asNumber();
-    if (!(alpha >= 0 && alpha < kPi / 2)) {
-      const std::string hint = alpha >= kPi / 2 && alpha < 90
-                                   ? fmt::format("angles are in radians: {} degrees is {:.6g} rad", alpha, alpha * kPi / 180)
-                                   : std::string{};
-      c.fail("an angle in radians in [0, pi/2)", fmt::format("{}", alpha), hint);
-    }
-  }
+  const double parallel = 0;  // edges parallel unless raked
+  const double alpha = angle(n, "angle", kPi / 2, true, "pi/2", &parallel, true);
   const double v = positive(n, "speed");
   const double rise = 0.5 * width * std::tan(alpha);  // edge height from its middle to its ends
   // Default stroke: until the highest point of the moving edge reaches the

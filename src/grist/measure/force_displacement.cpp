@@ -30,8 +30,9 @@ class ForceDisplacement final : public Measurement {
   ForceDisplacement(const MeasureSpec& s, const Simulation& sim) : Measurement(s) {
     wall_ = measuredWall(sim.scenario(), s.wall);  // checkMeasureReferences found it
     const auto& walls = sim.scenario().walls;
-    for (std::size_t k = 0; k < walls.size(); ++k)
-      if (!s.loadCell.empty() && walls[k].name == s.loadCell) cell_ = static_cast<int>(k);
+    if (!s.loadCell.empty())
+      for (std::size_t k = 0; k < walls.size(); ++k)
+        if (walls[k].name == s.loadCell) cell_ = static_cast<int>(k);
     double d = 0;
     for (const auto& t : sim.scenario().templates) d = std::max(d, t.maxElementDiameter());
     resolution_ = 1e-4 * d;
