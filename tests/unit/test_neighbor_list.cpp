@@ -76,8 +76,9 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> bruteForcePairs(const Packing&
   return s;
 }
 
-NeighborList build(const CellGrid& grid, const Packing& p) {
+NeighborList build(const CellGrid& grid, const Packing& p, bool keepsExtra = false) {
   NeighborList list;
+  list.keepsExtra = keepsExtra;
   buildNeighborList(grid, p.cellStart, p.cell, p.pos, p.radius, kSkin, list);
   return list;
 }
@@ -167,7 +168,8 @@ TEST(NeighborList, MatchesBruteForceWithSortedRowsAndReverseIndex) {
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; }));
 
   ASSERT_EQ(list.history.size(), list.pairs());
-  EXPECT_TRUE(std::all_of(list.history.begin(), list.history.end(), [](const ContactHistory& h) { return h.empty(); }));
+  EXPECT_TRUE(std::all_of(list.history.begin(), list.history.end(), [](const PairHistory& h) { return h.empty(); }));
+  EXPECT_TRUE(list.historyExtra.empty());  // no model of this list owns the rolling spring
 
   // The list does not depend on the thread count.
   omp_set_num_threads(4);
@@ -179,7 +181,9 @@ TEST(NeighborList, MatchesBruteForceWithSortedRowsAndReverseIndex) {
   EXPECT_EQ(list4.reversePair, list.reversePair);
 }
 
-TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) {
+// keepsExtra: the list stores the rolling spring and the loading history
+// too; without, only the tangential spring and the flags (and refuses the rest).
+static void checkHistorySurvivesReorderRemovalAndSmallMoves(bool keepsExtra) {
   std::mt19937_64 rng(77);
   std::vector<Vec3> pos;
   std::vector<double> rad;
@@ -189,7 +193,7 @@ TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) {
   const CellGrid grid = makeGrid();
   const Packing p1 = sortedPacking(grid, pos, rad, id, order);
   const std::uint32_t n = static_cast<std::uint32_t>(p1.pos.size());
-  NeighborList list1 = build(grid, p1);
+  NeighborList list1 = build(grid, p1, keepsExtra);
 
   // Distinct histories on about two thirds of the pairs (the rest stay empty),
   // remembered by particle identity in the orientation they were written.
@@ -198,12 +202,18 @@ TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) {
     for (std::uint32_t q = list1.start[i]; q < list1.start[i + 1]; ++q) {
       if (q % 3 == 2) continue;
       const double v = 1.0 + q;
-      ContactHistory h{{v, -2 * v, 0.5 * v}, {3 * v, v * v, -v}, 1e-6 * v, q % 2 ? 1.0 : 0.0};
-      list1.history[q] = h;
+      ContactHistory h{{v, -2 * v, 0.5 * v}, {3 * v, v * v, -v}, 1e-6 * v, q % 2 ? 1u : 0u};
+      if (!keepsExtra) {
+        ASSERT_FALSE(list1.setHistory(q, h));  // a rolling spring this list has no room for
+        h.roll = Vec3{};
+        h.maxOverlap = 0;
+      }
+      ASSERT_TRUE(list1.setHistory(q, h));
       written[{p1.id[i], p1.id[list1.partner[q]]}] = h;
     }
-  const std::vector<HistoryRecord> saved = collectHistory(list1);
-  EXPECT_EQ(saved.size(), written.size());
+  SavedHistory saved;
+  collectHistory(list1, saved);
+  EXPECT_EQ(saved.records.size(), written.size());
 
   // Shuffle, drop 10 %, move each survivor by up to 0.05 mm (some cross cell
   // boundaries), then sort by cell again and rebuild.
@@ -225,14 +235,14 @@ TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) {
   std::vector<std::uint32_t> oldToNew(n, kGone);
   for (std::uint32_t m = 0; m < order2.size(); ++m) oldToNew[keep[order2[m]]] = m;
 
-  NeighborList list2 = build(grid, p2);
+  NeighborList list2 = build(grid, p2, keepsExtra);
   restoreHistory(saved, oldToNew, list2);
 
   int kept = 0, swapped = 0, fresh = 0;
   for (std::uint32_t i = 0; i < p2.pos.size(); ++i)
     for (std::uint32_t q = list2.start[i]; q < list2.start[i + 1]; ++q) {
       const std::uint32_t a = p2.id[i], b = p2.id[list2.partner[q]];
-      const ContactHistory& h = list2.history[q];
+      const ContactHistory h = list2.historyAt(q);
       if (auto it = written.find({a, b}); it != written.end()) {
         EXPECT_TRUE(same(h, it->second)) << "pair " << a << "-" << b << " lost its history";
         ++kept;
@@ -248,4 +258,10 @@ TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) {
   EXPECT_GT(kept, 100);
   EXPECT_GT(swapped, 100);
   EXPECT_GT(fresh, 100);
+}
+
+TEST(NeighborList, HistorySurvivesReorderRemovalAndSmallMoves) { checkHistorySurvivesReorderRemovalAndSmallMoves(true); }
+
+TEST(NeighborList, ShearOnlyHistorySurvivesReorderRemovalAndSmallMoves) {
+  checkHistorySurvivesReorderRemovalAndSmallMoves(false);
 }

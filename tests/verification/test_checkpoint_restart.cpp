@@ -111,6 +111,18 @@ TEST(CheckpointRestart, SpheresWithRateInsertionAndMovingWall) { expectBitIdenti
 
 TEST(CheckpointRestart, MultiSphereGrainsAndDrivenWall) { expectBitIdenticalRestart(kClumps); }
 
+// Without a rolling model the pair list keeps only the tangential spring and
+// its flags (NeighborList::keepsExtra); the restart is still exact.
+TEST(CheckpointRestart, SpheresWithoutRollingResistance) {
+  std::string yaml = kSpheres;
+  for (const std::string cut : {", rolling_friction: 0.05", ", rolling: epsd"}) {
+    const auto at = yaml.find(cut);
+    ASSERT_NE(at, std::string::npos);
+    yaml.erase(at, cut.size());
+  }
+  expectBitIdenticalRestart(yaml);
+}
+
 TEST(CheckpointRestart, FlippedByteIsDetected) {
   auto sim = make(kSpheres);
   sim.setup();

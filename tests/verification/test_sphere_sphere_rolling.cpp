@@ -50,7 +50,7 @@ struct Rates {
   double a, b;  // measured |w_A'| and w_B', rad/s2
 };
 
-Rates spinDown(const std::string& rollingRadius, bool twist) {
+Rates spinDown(const std::string& rollingRadius, bool twist, const std::string& model = "constant_torque") {
   const double mA = massOf(kRA), mB = massOf(kRB);
   const double eSS = kE / (2 * (1 - kNu * kNu));
   const double eSW = 1.0 / ((1 - kNu * kNu) / kE + (1 - kNuWall * kNuWall) / kEWall);
@@ -66,7 +66,7 @@ Rates spinDown(const std::string& rollingRadius, bool twist) {
       "interactions:\n"
       "  - {{between: [glass, glass], restitution: 0.5, static_friction: 0.5, rolling_friction: {mur}}}\n"
       "  - {{between: [glass, steel], restitution: 0.5, static_friction: 0.5, rolling_friction: 0}}\n"
-      "contact_model: {{normal: hertz_mindlin, rolling: constant_torque{rr}{tn}}}\n"
+      "contact_model: {{normal: hertz_mindlin, rolling: {model}{rr}{tn}}}\n"
       "particles:\n"
       "  small: {{material: glass, shape: sphere, diameter: {dA:.17g}}}\n"
       "  large: {{material: glass, shape: sphere, diameter: {dB:.17g}}}\n"
@@ -79,7 +79,7 @@ Rates spinDown(const std::string& rollingRadius, bool twist) {
       fmt::arg("nuw", kNuWall), fmt::arg("mur", kMuR),
       fmt::arg("rr", rollingRadius.empty() ? "" : ", rolling_radius: " + rollingRadius), fmt::arg("dA", 2 * kRA),
       fmt::arg("dB", 2 * kRB), fmt::arg("zA", zA), fmt::arg("zB", zB), fmt::arg("wx", twist ? 0.0 : kW0),
-      fmt::arg("wz", twist ? kW0 : 0.0), fmt::arg("tn", twist ? "" : ", tangential: none"));
+      fmt::arg("wz", twist ? kW0 : 0.0), fmt::arg("tn", twist ? "" : ", tangential: none"), fmt::arg("model", model));
   Simulation sim(parseScenario(yaml, "twist.yaml"), RunOptions{"", 1, false, false});
   sim.setup();
   // Stop time of the relative spin for the smaller (minimum) lever arm; sample
@@ -127,3 +127,18 @@ void check(const std::string& setting, double leverArm) {
 TEST(SphereSphereRolling, MinimumRadiusIsTheSmallerSphere) { check("minimum", std::min(kRA, kRB)); }
 TEST(SphereSphereRolling, EffectiveRadiusIsRStar) { check("effective", kRA * kRB / (kRA + kRB)); }
 TEST(SphereSphereRolling, DefaultIsEffective) { check("", kRA * kRB / (kRA + kRB)); }
+
+// EPSD (Ai et al. 2011, model C): its spring, carried from step to step in the
+// pair list (NeighborList::historyExtra), reaches the cap mu_r F_n R_r within
+// the first microseconds of the spin (k_r w_0 t); at the cap there is no
+// dashpot, so the spin-down is the constant-torque one above.
+TEST(SphereSphereRolling, EpsdSpringAtItsLimitIsTheConstantTorque) {
+  const double mA = massOf(kRA), mB = massOf(kRB);
+  const double torque = kMuR * mA * kG * kRA * kRB / (kRA + kRB);
+  const double expA = torque / (0.4 * mA * kRA * kRA), expB = torque / (0.4 * mB * kRB * kRB);
+  const Rates roll = spinDown("", false, "epsd");
+  std::printf("epsd: w_A' %.6e (theory %.6e, %+.2e), w_B' %.6e (theory %.6e, %+.2e)\n", roll.a, expA,
+              roll.a / expA - 1, roll.b, expB, roll.b / expB - 1);
+  EXPECT_NEAR(roll.a / expA, 1.0, 1e-9);
+  EXPECT_NEAR(roll.b / expB, 1.0, 1e-9);
+}

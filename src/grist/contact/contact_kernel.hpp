@@ -50,6 +50,16 @@ GRIST_ALWAYS_INLINE auto callSlot(const PairParams& p, F&& f) {
     return out;
   }
 }
+/// Whether one of the slots may own the rolling spring or the loading
+/// history (the pair list stores them apart, NeighborList::keepsExtra).
+template <class... M>
+constexpr bool ownsExtraHistory() {
+  auto owns = []<class S>(S*) {
+    if constexpr (std::is_same_v<S, AnyModel>) return true;
+    else return (S::info.history & (kHistoryRoll | kHistoryMaxOverlap)) != 0;
+  };
+  return (owns(static_cast<M*>(nullptr)) || ...);
+}
 template <class M>
 constexpr bool mayActAtDistance() {
   if constexpr (std::is_same_v<M, AnyModel>) return true;

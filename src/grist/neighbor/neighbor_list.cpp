@@ -60,7 +60,9 @@ void finishList(NeighborList& list, std::uint32_t n) {
     list.reverseSlot[p] = k;
   }
 
-  list.history.assign(np, ContactHistory{});
+  list.history.assign(np, PairHistory{});
+  if (list.keepsExtra) list.historyExtra.assign(np, PairHistoryExtra{});
+  else list.historyExtra.clear();
   list.firstSum.resize(n);
   list.onSecond.resize(np);
 }
@@ -113,6 +115,7 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   reserveWithRoom(list.reversePair, np);
   reserveWithRoom(list.reverseSlot, np);
   reserveWithRoom(list.history, np);
+  if (list.keepsExtra) reserveWithRoom(list.historyExtra, np);
   reserveWithRoom(list.onSecond, np);
   // chunks holds exactly this build's threads (resized in the region).
   for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
@@ -142,28 +145,31 @@ void dropPairs(NeighborList& list, const std::vector<std::pair<std::uint32_t, st
 }
 
 
-void collectHistory(const NeighborList& list, std::vector<HistoryRecord>& out) {
-  out.clear();
+void collectHistory(NeighborList& list, SavedHistory& out) {
+  out.records.clear();
+  out.keepsExtra = list.keepsExtra;
   const std::uint32_t n = list.start.empty() ? 0 : static_cast<std::uint32_t>(list.start.size() - 1);
   for (std::uint32_t i = 0; i < n; ++i)
     for (std::uint32_t p = list.start[i]; p < list.start[i + 1]; ++p)
-      if (!list.history[p].empty()) out.push_back({i, list.partner[p], list.history[p]});
+      if (!list.historyEmpty(p)) out.records.push_back({i, list.partner[p], p});
+  // Moved, not copied: the list's next build refills the arrays it gets back.
+  std::swap(out.history, list.history);
+  std::swap(out.historyExtra, list.historyExtra);
 }
 
-void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<std::uint32_t>& oldToNew,
-                    NeighborList& list) {
+void restoreHistory(const SavedHistory& saved, const std::vector<std::uint32_t>& oldToNew, NeighborList& list) {
   constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
   const std::uint32_t n = static_cast<std::uint32_t>(list.start.size() - 1);
   // Re-key each record by (min, max) of the new indices; the history is
   // defined from the first member's side, so a swap mirrors it.
-  std::vector<HistoryRecord>& rekeyed = list.scratch.rekeyed;
+  auto& rekeyed = list.scratch.rekeyed;
   rekeyed.clear();
-  rekeyed.reserve(saved.size());
-  for (const auto& r : saved) {
+  rekeyed.reserve(saved.records.size());
+  for (const HistoryRecord& r : saved.records) {
     const std::uint32_t a = oldToNew[r.i], b = oldToNew[r.j];
     if (a == kGone || b == kGone) continue;
-    if (a < b) rekeyed.push_back({a, b, r.h});
-    else rekeyed.push_back({b, a, r.h.mirrored()});
+    if (a < b) rekeyed.push_back({a, b, r.pair, 0});
+    else rekeyed.push_back({b, a, r.pair, 1});
   }
   // Bucket by first index (counting sort), then match against each sorted partner list.
   std::vector<std::uint32_t>& bstart = list.scratch.bucketStart;
@@ -172,19 +178,28 @@ void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<s
   for (std::uint32_t i = 0; i < n; ++i) bstart[i + 1] += bstart[i];
   std::vector<std::uint32_t>& fill = list.scratch.fill;
   fill.assign(bstart.begin(), bstart.end() - 1);
-  std::vector<const HistoryRecord*>& bucket = list.scratch.bucket;
+  std::vector<std::uint32_t>& bucket = list.scratch.bucket;
   bucket.resize(rekeyed.size());
-  for (const auto& r : rekeyed) bucket[fill[r.i]++] = &r;
+  for (std::uint32_t k = 0; k < rekeyed.size(); ++k) bucket[fill[rekeyed[k].i]++] = k;
 #pragma omp parallel for schedule(static) if (worthThreads(n))
   for (std::uint32_t i = 0; i < n; ++i) {
     for (std::uint32_t k = bstart[i]; k < bstart[i + 1]; ++k) {
-      const HistoryRecord* r = bucket[k];
+      const NeighborList::Scratch::Rekeyed& r = rekeyed[bucket[k]];
       const auto first = list.partner.begin() + list.start[i];
       const auto last = list.partner.begin() + list.start[i + 1];
-      const auto it = std::lower_bound(first, last, r->j);
+      const auto it = std::lower_bound(first, last, r.j);
       // A contact no longer in the candidate list has separated by more than
       // the skin: its history ends, as it would at separation.
-      if (it != last && *it == r->j) list.history[static_cast<std::size_t>(it - list.partner.begin())] = r->h;
+      if (it == last || *it != r.j) continue;
+      const std::size_t q = static_cast<std::size_t>(it - list.partner.begin());
+      PairHistory c = saved.history[r.pair];
+      if (r.mirrored) c.shear = -c.shear;
+      list.history[q] = c;
+      if (list.keepsExtra && saved.keepsExtra) {
+        PairHistoryExtra e = saved.historyExtra[r.pair];
+        if (r.mirrored) e.roll = -e.roll;
+        list.historyExtra[q] = e;
+      }
     }
   }
 }

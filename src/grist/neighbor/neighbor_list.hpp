@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grist/contact/contact_history.hpp"
+#include "grist/core/inline.hpp"
 #include "grist/core/vec3.hpp"
 #include "grist/neighbor/cell_grid.hpp"
 
@@ -20,10 +21,28 @@ struct ForceTorque {
   Vec3 force, torque;
 };
 
-/// A contact's history detached from the list, keyed by particle indices.
+/// The part of a pair's contact history that every run keeps, 32 bytes: the
+/// tangential spring and the two flags. The rolling spring and the loading
+/// history live apart (PairHistoryExtra), stored only when a model of the run
+/// owns them, so a run without them reads and writes half the bytes per pair.
+struct PairHistory {
+  Vec3 shear;
+  std::uint32_t sliding = 0, engaged = 0;
+  GRIST_ALWAYS_INLINE bool empty() const {
+    return shear.x == 0 && shear.y == 0 && shear.z == 0 && sliding == 0 && engaged == 0;
+  }
+};
+struct PairHistoryExtra {
+  Vec3 roll;
+  double maxOverlap = 0;
+  GRIST_ALWAYS_INLINE bool empty() const { return roll.x == 0 && roll.y == 0 && roll.z == 0 && maxOverlap == 0; }
+};
+static_assert(sizeof(PairHistory) == 32 && sizeof(PairHistoryExtra) == 32);
+
+/// A non-empty pair history at a rebuild: the pair by its particle indices
+/// and where its history sits in the detached arrays (SavedHistory).
 struct HistoryRecord {
-  std::uint32_t i, j;
-  ContactHistory h;
+  std::uint32_t i, j, pair;
 };
 
 struct NeighborList {
@@ -31,7 +50,11 @@ struct NeighborList {
   std::vector<std::uint32_t> partner;  ///< j of each pair
   std::vector<std::uint32_t> reverseStart, reversePair;  ///< pairs in which a particle is j
   std::vector<std::uint32_t> reverseSlot;  ///< position of pair p in the reverse order
-  std::vector<ContactHistory> history;
+  std::vector<PairHistory> history;
+  std::vector<PairHistoryExtra> historyExtra;  ///< one per pair when keepsExtra, else empty
+  /// Whether a model of the run owns the rolling spring or the loading
+  /// history (set before the first build; pairHistoryExtraNeeded).
+  bool keepsExtra = false;
   /// What i's own pairs put on it, summed in pair order (one per particle),
   /// and what pair p puts on j (reverse order, slot reverseSlot[p]), so j
   /// gathers contiguous memory, no indirection.
@@ -43,11 +66,47 @@ struct NeighborList {
   struct Scratch {
     std::vector<std::uint32_t> count, fill, bucketStart;
     std::vector<std::vector<std::uint32_t>> chunks;
-    std::vector<HistoryRecord> rekeyed;
-    std::vector<const HistoryRecord*> bucket;
+    /// A saved record under the new indices (i < j); mirrored when the
+    /// reorder swapped its members, so the history is seen from the other side.
+    struct Rekeyed {
+      std::uint32_t i, j, pair, mirrored;
+    };
+    std::vector<Rekeyed> rekeyed;
+    std::vector<std::uint32_t> bucket;
   } scratch;
 
   std::size_t pairs() const { return partner.size(); }
+
+  bool historyEmpty(std::size_t p) const { return history[p].empty() && (!keepsExtra || historyExtra[p].empty()); }
+  /// Pair p's whole history (the fields not kept read as zero).
+  ContactHistory historyAt(std::size_t p) const {
+    const PairHistory& c = history[p];
+    ContactHistory h;
+    h.shear = c.shear;
+    h.sliding = c.sliding;
+    h.engaged = c.engaged;
+    if (keepsExtra) h.roll = historyExtra[p].roll, h.maxOverlap = historyExtra[p].maxOverlap;
+    return h;
+  }
+  /// Set pair p's history. False (nothing set) when it holds a field this
+  /// list does not keep.
+  bool setHistory(std::size_t p, const ContactHistory& h) {
+    const PairHistoryExtra e{h.roll, h.maxOverlap};
+    if (!keepsExtra && !e.empty()) return false;
+    history[p] = {h.shear, h.sliding, h.engaged};
+    if (keepsExtra) historyExtra[p] = e;
+    return true;
+  }
+};
+
+/// The pair histories detached from a list at a rebuild (collectHistory):
+/// the list's own arrays moved here, not copied, and a record per non-empty
+/// history. Its arrays' capacity goes back to the list at the next build.
+struct SavedHistory {
+  std::vector<HistoryRecord> records;
+  std::vector<PairHistory> history;
+  std::vector<PairHistoryExtra> historyExtra;
+  bool keepsExtra = false;
 };
 
 /// Build the list for particles already sorted by cell (cellStart from CellGrid::sortByCell).
@@ -62,18 +121,13 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
 /// instead of the contact law. Pairs not in the list are ignored.
 void dropPairs(NeighborList& list, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs);
 
-/// Non-empty histories of `list`, keyed by the current indices, into `out`
-/// (cleared first; its capacity is reused).
-void collectHistory(const NeighborList& list, std::vector<HistoryRecord>& out);
-inline std::vector<HistoryRecord> collectHistory(const NeighborList& list) {
-  std::vector<HistoryRecord> out;
-  collectHistory(list, out);
-  return out;
-}
+/// Detach the histories of `list` into `out`: its history arrays are
+/// swapped out (the list keeps `out`'s old ones as room for the next build)
+/// and each non-empty one is recorded with its pair's current indices.
+void collectHistory(NeighborList& list, SavedHistory& out);
 
 /// Put saved histories back into a freshly built list. `oldToNew` maps the
 /// indices of the records to the new ones (UINT32_MAX: particle removed).
-void restoreHistory(const std::vector<HistoryRecord>& saved, const std::vector<std::uint32_t>& oldToNew,
-                    NeighborList& list);
+void restoreHistory(const SavedHistory& saved, const std::vector<std::uint32_t>& oldToNew, NeighborList& list);
 
 }  // namespace grist

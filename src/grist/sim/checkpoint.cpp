@@ -111,7 +111,12 @@ std::string Simulation::checkpointBytes() const {
   if (breakage_) writeArray(w, radiusAtBuild_);
   BodyStore::forEachArray(bodies_, [&](const char*, const auto& v) { writeArray(w, v); });
   bonds_.save(w);  // before the pair histories: which pairs the list leaves out
-  writeArray(w, neighbors_.history);
+  {
+    // Whole histories (the format's one record per pair, whatever the list keeps).
+    std::vector<ContactHistory> pairHistories(neighbors_.pairs());
+    for (std::size_t p = 0; p < pairHistories.size(); ++p) pairHistories[p] = neighbors_.historyAt(p);
+    writeArray(w, pairHistories);
+  }
   writeArray(w, wallContacts_.start);
   writeArray(w, wallContacts_.surface);
   writeArray(w, wallContacts_.triangle);
@@ -325,7 +330,13 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
     bonds_.index(P.id, time_);
     dropPairs(neighbors_, bonds_.exclusions(false));
   }
-  restoreVec(r, neighbors_.history, neighbors_.pairs(), "pair histories");
+  {
+    std::vector<ContactHistory> pairHistories;
+    restoreVec(r, pairHistories, neighbors_.pairs(), "pair histories");
+    for (std::size_t p = 0; p < pairHistories.size(); ++p)
+      if (!neighbors_.setHistory(p, pairHistories[p]))
+        r.fail("a pair history with a rolling spring or loading history that none of the run's contact models keeps");
+  }
   WallContactList& W = wallContacts_;
   restoreVec(r, W.start, n + 1, "wall candidate offsets");
   if (W.start.front() != 0 || !std::is_sorted(W.start.begin(), W.start.end()))

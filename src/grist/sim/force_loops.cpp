@@ -26,4 +26,11 @@ ForceKernel selectForceKernel(std::span<const PairParams> pairs) {
   }
 }
 
+bool keepsExtraHistory(std::span<const PairParams> pairs) {
+  for (const PairParams& p : pairs)
+    for (int s = 0; s < kContactSlots; ++s)
+      if (modelInfo(static_cast<ContactSlot>(s), p.model[s]).history & (kHistoryRoll | kHistoryMaxOverlap)) return true;
+  return false;
+}
+
 }  // namespace grist

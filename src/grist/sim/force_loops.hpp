@@ -16,4 +16,7 @@ ForceKernel hertzKernel(int tangential, int rolling, bool adhesion);
 ForceKernel linearKernel(int tangential, int rolling, bool adhesion);
 ForceKernel hystereticKernel(int tangential, int rolling, bool adhesion);
 ForceKernel anyKernel();
+/// Whether a model of these pairs owns the rolling spring or the loading
+/// history, which the pair list then keeps (NeighborList::keepsExtra).
+bool keepsExtraHistory(std::span<const PairParams> pairs);
 }  // namespace grist

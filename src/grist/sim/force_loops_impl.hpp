@@ -42,7 +42,11 @@ struct ForceLoops {
     const std::uint32_t* __restrict start = L.start.data();
     const std::uint32_t* __restrict partner = L.partner.data();
     const std::uint32_t* __restrict slot = L.reverseSlot.data();
-    ContactHistory* __restrict hist = L.history.data();
+    PairHistory* __restrict hist = L.history.data();
+    PairHistoryExtra* __restrict histExtra = L.historyExtra.data();
+    // The rolling spring and the loading history are read and written only
+    // where a model of the run owns them (NeighborList::keepsExtra).
+    const bool extra = detail::ownsExtraHistory<N, T, R, A>() && L.keepsExtra;
     ForceTorque* __restrict firstSum = L.firstSum.data();
     ForceTorque* __restrict onSecond = L.onSecond.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
@@ -64,10 +68,10 @@ struct ForceLoops {
         const double rs = ri + rj;
         const double range = rs + reach;
         const double dist2 = norm2(d);
-        ContactHistory& h = hist[p];
         if (dist2 >= range * range) {
           onSecond[slot[p]] = ForceTorque{};
-          if (!h.empty()) h = ContactHistory{};
+          if (!hist[p].empty()) hist[p] = PairHistory{};
+          if (extra && !histExtra[p].empty()) histExtra[p] = PairHistoryExtra{};
           continue;
         }
         const double dist = std::sqrt(dist2);
@@ -101,7 +105,14 @@ struct ForceLoops {
           cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
         }
         cg.dt = dt;
+        ContactHistory h;
+        h.shear = hist[p].shear;
+        h.sliding = hist[p].sliding;
+        h.engaged = hist[p].engaged;
+        if (extra) h.roll = histExtra[p].roll, h.maxOverlap = histExtra[p].maxOverlap;
         const ContactResult res = evaluateContact<N, T, R, A>(cg, pairs[mati * nm + material[j]], h);
+        hist[p] = {h.shear, h.sliding, h.engaged};
+        if (extra) histExtra[p] = {h.roll, h.maxOverlap};
         const Vec3 nxft = cross(cg.normal, res.tangentialForce);
         const Vec3 f = cg.normal * res.normalForce + res.tangentialForce;
         fi += f;

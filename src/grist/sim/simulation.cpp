@@ -254,6 +254,7 @@ void Simulation::prepare() {
   const double maxCells = std::clamp(8.0 * expectedSpheres, 32768.0, 16777216.0);
   grid_ = CellGrid(domainLo_, domainHi_, dmax + listSkin_, static_cast<std::size_t>(maxCells));
   forceKernel_ = selectForceKernel(pairs_);
+  neighbors_.keepsExtra = keepsExtraHistory(pairs_);
 
   inserter_ = std::make_unique<Inserter>(*this);
   measurements_ = std::make_unique<MeasurementSet>(*this);
@@ -321,7 +322,7 @@ void Simulation::rebuild() {
   for (std::uint32_t k = 0; k < order.size(); ++k) oldToNew[order[k]] = k;
 
   // Detach contact histories, reorder the particles, rebuild, re-attach.
-  std::vector<HistoryRecord>& saved = sc.saved;
+  SavedHistory& saved = sc.saved;
   collectHistory(neighbors_, saved);
   P.permute(order);
   const std::uint32_t m = static_cast<std::uint32_t>(P.size());
@@ -551,15 +552,6 @@ long long Simulation::indexOf(std::int64_t id) const {
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (particles_.id[i] == id) return static_cast<long long>(i);
   return -1;
-}
-
-const ContactHistory* Simulation::pairHistory(std::int64_t a, std::int64_t b) const {
-  const long long ia = indexOf(a), ib = indexOf(b);
-  if (ia < 0 || ib < 0) return nullptr;
-  const auto lo = static_cast<std::uint32_t>(std::min(ia, ib)), hi = static_cast<std::uint32_t>(std::max(ia, ib));
-  for (std::uint32_t p = neighbors_.start[lo]; p < neighbors_.start[lo + 1]; ++p)
-    if (neighbors_.partner[p] == hi) return &neighbors_.history[p];
-  return nullptr;
 }
 
 }  // namespace grist

@@ -199,8 +199,6 @@ class Simulation {
   const Vec3& domainMax() const { return domainHi_; }
   const std::vector<SurfaceRef>& surfaces() const { return surfaces_; }
   const PairParams& pairParams(int a, int b) const { return pairs_[a * materialCount_ + b]; }
-  /// The contact history of the pair (ids a, b) from a's side, or nullptr.
-  const ContactHistory* pairHistory(std::int64_t a, std::int64_t b) const;
 
   /// Write a checkpoint of the complete state into <output>/checkpoints/
   /// (atomically; keeps the newest output.checkpoint.keep). Returns its path.
@@ -315,7 +313,7 @@ class Simulation {
   // a settling run's time; docs/performance.md). Not part of the state.
   struct RebuildScratch {
     std::vector<std::uint32_t> kept, cells, sortOrder, order, oldToNew;
-    std::vector<HistoryRecord> saved;
+    SavedHistory saved;
   } rebuildScratch_;
   std::unique_ptr<Inserter> inserter_;
   std::unique_ptr<MeasurementSet> measurements_;  ///< the scenario's `measure:` entries (measure/)
