@@ -12,12 +12,14 @@
 #include <nlohmann/json.hpp>
 
 #include "grist/analysis/bulk_measures.hpp"
+#include "grist/core/memory_policy.hpp"
 #include "grist/core/thread_policy.hpp"
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/simulation.hpp"
 
 int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // as grist run does; OMP_WAIT_POLICY=active measures spinning
+  grist::returnLargeBlocksToTheSystem();
   if (argc < 2) {
     fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile]\n", argv[0]);
     return 2;

@@ -11,6 +11,7 @@
 
 #include "grist/core/constants.hpp"
 #include "grist/core/error.hpp"
+#include "grist/core/memory_policy.hpp"
 #include "grist/core/thread_policy.hpp"
 #include "grist/scenario/plausibility.hpp"
 #include "grist/scenario/scenario.hpp"
@@ -183,6 +184,7 @@ int run(const std::string& file, const std::string& out, const std::optional<std
 
 int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // before libgomp's threads exist (grist/core/thread_policy.hpp)
+  grist::returnLargeBlocksToTheSystem();
   CLI::App app{"grist: discrete element simulation of grains and bulk materials"};
   app.require_subcommand(1);
   std::string file, out, threads;

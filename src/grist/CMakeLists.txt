@@ -1,6 +1,7 @@
 # The grist library, one folder per layer (DESIGN.md "Layers").
 add_library(grist_lib STATIC
   core/error.cpp
+  core/memory_policy.cpp
   core/thread_policy.cpp
   material/material.cpp
   particles/particle_store.cpp
