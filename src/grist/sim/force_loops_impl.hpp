@@ -9,6 +9,7 @@
 // instantiate it.
 #pragma once
 #include <algorithm>
+#include <vector>
 
 #include "grist/contact/contact_kernel.hpp"
 #include "grist/core/parallel.hpp"
@@ -51,29 +52,72 @@ struct ForceLoops {
     ForceTorque* __restrict onSecond = L.onSecond.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
 
+    // In groups of kGroup particles, three passes. (1) Each candidate pair
+    // is sorted, without a branch, into in range or apart. (2) The contact
+    // law runs over the group's pairs in range as one flat loop, what each
+    // puts on its first member into onFirst. (3) Each particle sums its run of
+    // onFirst in pair order: the same sums as one loop per particle. Per
+    // particle, a loop over its three or four candidates ends on a branch the
+    // predictor misses, and each miss cost the overlap of one contact's
+    // evaluation with the next (the law alone: 17 ns a contact when contacts
+    // overlap in the core, 28 ns one after another; docs/performance.md).
     // Dynamic: the pairs per particle vary (a bed's bottom against falling
-    // grains), and every item writes only its own slots, so the schedule
+    // grains), and every group writes only its own slots, so the schedule
     // cannot change the result.
-#pragma omp parallel for schedule(dynamic, 512) if (worthThreads(static_cast<std::size_t>(n)))
-    for (long long i = 0; i < n; ++i) {
-      const Vec3 xi = pos[i], vi = vel[i], wi = omg[i];
-      const double ri = rad[i], mi = mass[i], Ii = inertia[i];
-      const int mati = material[i];
-      std::uint32_t touching = 0;
-      Vec3 fi, ti;  // what i's own pairs put on it
-      for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
+    constexpr long long kGroup = 64;
+    const long long groups = (n + kGroup - 1) / kGroup;
+#pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
+    for (long long gi = 0; gi < groups; ++gi) {
+      const long long g0 = gi * kGroup, g1 = std::min(n, g0 + kGroup);
+      // This thread's work arrays, grown to the largest group and kept.
+      static thread_local std::vector<std::uint32_t> nearPair, nearFirst, apartPair, nearStart;
+      static thread_local std::vector<ForceTorque> firstOf;
+      const std::size_t candidates = start[g1] - start[g0];
+      if (nearPair.size() < candidates) {
+        nearPair.resize(candidates);
+        nearFirst.resize(candidates);
+        apartPair.resize(candidates);
+        firstOf.resize(candidates);
+      }
+      nearStart.resize(static_cast<std::size_t>(kGroup) + 1);
+      std::uint32_t* __restrict nearP = nearPair.data();
+      std::uint32_t* __restrict nearI = nearFirst.data();
+      std::uint32_t* __restrict apartP = apartPair.data();
+      ForceTorque* __restrict onFirst = firstOf.data();
+      std::uint32_t nNear = 0, nApart = 0;
+      for (long long i = g0; i < g1; ++i) {
+        nearStart[static_cast<std::size_t>(i - g0)] = nNear;
+        contactsOf[i] = 0;
+        const Vec3 xi = pos[i];
+        const double ri = rad[i];
+        for (std::uint32_t p = start[i]; p < start[i + 1]; ++p) {
+          const std::uint32_t j = partner[p];
+          const double range = ri + rad[j] + reach;
+          const bool inRange = norm2(xi - pos[j]) < range * range;
+          nearP[nNear] = p;
+          nearI[nNear] = static_cast<std::uint32_t>(i);
+          apartP[nApart] = p;
+          nNear += inRange ? 1 : 0;
+          nApart += inRange ? 0 : 1;
+        }
+      }
+      nearStart[static_cast<std::size_t>(g1 - g0)] = nNear;
+      for (std::uint32_t k = 0; k < nApart; ++k) {
+        const std::uint32_t p = apartP[k];
+        onSecond[slot[p]] = ForceTorque{};
+        if (!hist[p].empty()) hist[p] = PairHistory{};
+        if (extra && !histExtra[p].empty()) histExtra[p] = PairHistoryExtra{};
+      }
+      for (std::uint32_t k = 0; k < nNear; ++k) {
+        const std::uint32_t p = nearP[k], i = nearI[k];
         const std::uint32_t j = partner[p];
+        const Vec3 xi = pos[i], vi = vel[i], wi = omg[i];
+        const double ri = rad[i], mi = mass[i], Ii = inertia[i];
+        const int mati = material[i];
         const Vec3 d = xi - pos[j];
         const double rj = rad[j];
         const double rs = ri + rj;
-        const double range = rs + reach;
         const double dist2 = norm2(d);
-        if (dist2 >= range * range) {
-          onSecond[slot[p]] = ForceTorque{};
-          if (!hist[p].empty()) hist[p] = PairHistory{};
-          if (extra && !histExtra[p].empty()) histExtra[p] = PairHistoryExtra{};
-          continue;
-        }
         const double dist = std::sqrt(dist2);
         const double mj = mass[j], Ij = inertia[j];
         // 1/dist and the harmonic means R* and m* share one division (the
@@ -88,7 +132,7 @@ struct ForceLoops {
         ContactGeometry cg;
         cg.normal = dist > 0 ? d * (r * rsm) : Vec3{0, 0, 1};
         cg.overlap = rs - dist;
-        if (cg.overlap > 0) ++touching;
+        if (cg.overlap > 0) ++contactsOf[i];
         const double ci = ri - 0.5 * cg.overlap, cj = rj - 0.5 * cg.overlap;
         const Vec3 wj = omg[j];
         // Velocity of i's contact point relative to j's (arms -ci n and +cj n).
@@ -115,12 +159,18 @@ struct ForceLoops {
         if (extra) histExtra[p] = {h.roll, h.maxOverlap};
         const Vec3 nxft = cross(cg.normal, res.tangentialForce);
         const Vec3 f = cg.normal * res.normalForce + res.tangentialForce;
-        fi += f;
-        ti += nxft * (-ci) + res.rollingTorque;
+        onFirst[k] = {f, nxft * (-ci) + res.rollingTorque};
         onSecond[slot[p]] = {-f, nxft * (-cj) - res.rollingTorque};
       }
-      firstSum[i] = {fi, ti};
-      contactsOf[i] = touching;
+      for (long long i = g0; i < g1; ++i) {
+        Vec3 fi, ti;  // what i's own pairs put on it
+        const std::size_t k1 = nearStart[static_cast<std::size_t>(i - g0) + 1];
+        for (std::size_t k = nearStart[static_cast<std::size_t>(i - g0)]; k < k1; ++k) {
+          fi += onFirst[k].force;
+          ti += onFirst[k].torque;
+        }
+        firstSum[i] = {fi, ti};
+      }
     }
 
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
