@@ -1,5 +1,6 @@
 // Per-contact state carried from step to step and across neighbour rebuilds.
-// 64 bytes: one cache line. Each field belongs to one slot model (its
+// The models' view of it, 64 bytes; the pair list stores it in two parts
+// (neighbor_list.hpp, PairHistory). Each field belongs to one slot model (its
 // ModelInfo::history says which); the checkpoint writes them one by one.
 #pragma once
 #include <cstdint>
