@@ -70,41 +70,30 @@ Contacts makeContacts(std::size_t n) {
 
 constexpr std::size_t kContacts = 4096;
 
-void independentContacts(benchmark::State& state) {
-  const PairParams p = settleBeads();
-  Contacts c = makeContacts(kContacts);
-  double sum = 0;
-  for (auto _ : state) {
-    for (std::size_t k = 0; k < kContacts; ++k) {
-      ContactHistory h = c.history[k];  // the same start every pass
-      const ContactResult res = evaluateContact<HertzMindlinNormal, MindlinTangential, NoRolling, NoAdhesion>(
-          c.geometry[k], p, h);
-      sum += res.normalForce + res.tangentialForce.x;
-    }
-    benchmark::DoNotOptimize(sum);
-  }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kContacts));
-}
-BENCHMARK(independentContacts);
-
-// Each contact's overlap waits for the previous force (scaled to nothing), so
-// no two evaluations overlap in the core: the law's latency per contact.
-void chainedContacts(benchmark::State& state) {
+// chained: each contact's overlap waits for the previous force (scaled to
+// nothing), so no two evaluations overlap in the core: the law's latency per
+// contact; otherwise its throughput.
+template <bool chained>
+void contacts(benchmark::State& state) {
   const PairParams p = settleBeads();
   Contacts c = makeContacts(kContacts);
   double carry = 0;
   for (auto _ : state) {
     for (std::size_t k = 0; k < kContacts; ++k) {
       ContactGeometry g = c.geometry[k];
-      g.overlap += carry * 1e-300;
-      ContactHistory h = c.history[k];
+      if constexpr (chained) g.overlap += carry * 1e-300;
+      ContactHistory h = c.history[k];  // the same start every pass
       const ContactResult res = evaluateContact<HertzMindlinNormal, MindlinTangential, NoRolling, NoAdhesion>(g, p, h);
-      carry = res.normalForce + res.tangentialForce.x + h.shear.x;
+      if constexpr (chained) carry = res.normalForce + res.tangentialForce.x + h.shear.x;
+      else carry += res.normalForce + res.tangentialForce.x;
     }
     benchmark::DoNotOptimize(carry);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * kContacts));
 }
+void independentContacts(benchmark::State& state) { contacts<false>(state); }
+void chainedContacts(benchmark::State& state) { contacts<true>(state); }
+BENCHMARK(independentContacts);
 BENCHMARK(chainedContacts);
 
 }  // namespace
