@@ -468,8 +468,11 @@ TEST(Rigs, ImpactCutterPadsAndCut) {
   // A given stroke; parallel edges (angle 0, the default).
   const auto wp = expand(edit(edit(kCutter, "    angle: 0.5235987756\n", ""), "    speed: 4\n", "    speed: 4\n    stroke: 0.009\n"), "cut");
   expectNear(part(wp, "cut.moving_pad").motion.pose(1.0).translation, {0, 0, -0.009}, 1e-12);
-  for (const Vec3& v : part(wp, "cut.moving_pad").mesh->vertices)
-    if (std::abs(v.x - 0.0025) < 1e-15) EXPECT_TRUE(std::abs(v.z - 0.011) < 1e-12 || std::abs(v.z - 0.015) < 1e-12) << v.z;
+  for (const Vec3& v : part(wp, "cut.moving_pad").mesh->vertices) {
+    if (std::abs(v.x - 0.0025) < 1e-15) {
+      EXPECT_TRUE(std::abs(v.z - 0.011) < 1e-12 || std::abs(v.z - 0.015) < 1e-12) << v.z;
+    }
+  }
 }
 
 // ------------------------------------------------------------------ measuring cylinder

@@ -56,7 +56,7 @@ template <class... M>
 constexpr bool ownsExtraHistory() {
   auto owns = []<class S>(S*) {
     if constexpr (std::is_same_v<S, AnyModel>) return true;
-    else return (S::info.history & (kHistoryRoll | kHistoryMaxOverlap)) != 0;
+    else return (S::info.history & kHistoryExtra) != 0;
   };
   return (owns(static_cast<M*>(nullptr)) || ...);
 }

@@ -52,6 +52,9 @@ enum HistoryField : std::uint8_t {
   kHistoryMaxOverlap = 4,  ///< largest overlap so far (Walton-Braun)
   kHistorySliding = 8,     ///< sliding flag
   kHistoryEngaged = 16,    ///< adhesive neck formed
+  /// The fields the pair list keeps apart, only when a model owns one
+  /// (NeighborList::keepsExtra).
+  kHistoryExtra = kHistoryRoll | kHistoryMaxOverlap,
 };
 
 struct ModelInfo {

@@ -39,6 +39,21 @@ struct PairHistoryExtra {
 };
 static_assert(sizeof(PairHistory) == 32 && sizeof(PairHistoryExtra) == 32);
 
+/// The models' whole history from its two parts (`extra` null: those
+/// fields are not kept and read as zero), and back.
+GRIST_ALWAYS_INLINE ContactHistory joinHistory(const PairHistory& c, const PairHistoryExtra* extra) {
+  ContactHistory h;
+  h.shear = c.shear;
+  h.sliding = c.sliding;
+  h.engaged = c.engaged;
+  if (extra) h.roll = extra->roll, h.maxOverlap = extra->maxOverlap;
+  return h;
+}
+GRIST_ALWAYS_INLINE void splitHistory(const ContactHistory& h, PairHistory& c, PairHistoryExtra* extra) {
+  c = {h.shear, h.sliding, h.engaged};
+  if (extra) *extra = {h.roll, h.maxOverlap};
+}
+
 /// A non-empty pair history at a rebuild: the pair by its particle indices
 /// and where its history sits in the detached arrays (SavedHistory).
 struct HistoryRecord {
@@ -80,21 +95,13 @@ struct NeighborList {
   bool historyEmpty(std::size_t p) const { return history[p].empty() && (!keepsExtra || historyExtra[p].empty()); }
   /// Pair p's whole history (the fields not kept read as zero).
   ContactHistory historyAt(std::size_t p) const {
-    const PairHistory& c = history[p];
-    ContactHistory h;
-    h.shear = c.shear;
-    h.sliding = c.sliding;
-    h.engaged = c.engaged;
-    if (keepsExtra) h.roll = historyExtra[p].roll, h.maxOverlap = historyExtra[p].maxOverlap;
-    return h;
+    return joinHistory(history[p], keepsExtra ? &historyExtra[p] : nullptr);
   }
   /// Set pair p's history. False (nothing set) when it holds a field this
   /// list does not keep.
   bool setHistory(std::size_t p, const ContactHistory& h) {
-    const PairHistoryExtra e{h.roll, h.maxOverlap};
-    if (!keepsExtra && !e.empty()) return false;
-    history[p] = {h.shear, h.sliding, h.engaged};
-    if (keepsExtra) historyExtra[p] = e;
+    if (!keepsExtra && !PairHistoryExtra{h.roll, h.maxOverlap}.empty()) return false;
+    splitHistory(h, history[p], keepsExtra ? &historyExtra[p] : nullptr);
     return true;
   }
 };

@@ -29,7 +29,7 @@ ForceKernel selectForceKernel(std::span<const PairParams> pairs) {
 bool keepsExtraHistory(std::span<const PairParams> pairs) {
   for (const PairParams& p : pairs)
     for (int s = 0; s < kContactSlots; ++s)
-      if (modelInfo(static_cast<ContactSlot>(s), p.model[s]).history & (kHistoryRoll | kHistoryMaxOverlap)) return true;
+      if (modelInfo(static_cast<ContactSlot>(s), p.model[s]).history & kHistoryExtra) return true;
   return false;
 }
 

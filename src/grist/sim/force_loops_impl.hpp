@@ -70,7 +70,7 @@ struct ForceLoops {
     for (long long gi = 0; gi < groups; ++gi) {
       const long long g0 = gi * kGroup, g1 = std::min(n, g0 + kGroup);
       // This thread's work arrays, grown to the largest group and kept.
-      static thread_local std::vector<std::uint32_t> nearPair, nearFirst, apartPair, nearStart;
+      static thread_local std::vector<std::uint32_t> nearPair, nearFirst, apartPair;
       static thread_local std::vector<ForceTorque> firstOf;
       const std::size_t candidates = start[g1] - start[g0];
       if (nearPair.size() < candidates) {
@@ -79,7 +79,7 @@ struct ForceLoops {
         apartPair.resize(candidates);
         firstOf.resize(candidates);
       }
-      nearStart.resize(static_cast<std::size_t>(kGroup) + 1);
+      std::uint32_t nearStart[kGroup + 1];  // each particle's first contact in nearPair
       std::uint32_t* __restrict nearP = nearPair.data();
       std::uint32_t* __restrict nearI = nearFirst.data();
       std::uint32_t* __restrict apartP = apartPair.data();
@@ -149,14 +149,10 @@ struct ForceLoops {
           cg.rollingInertia = Iri * Irj / (Iri + Irj);  // Ai et al. (2011) eq. (21)
         }
         cg.dt = dt;
-        ContactHistory h;
-        h.shear = hist[p].shear;
-        h.sliding = hist[p].sliding;
-        h.engaged = hist[p].engaged;
-        if (extra) h.roll = histExtra[p].roll, h.maxOverlap = histExtra[p].maxOverlap;
+        PairHistoryExtra* const hx = extra ? &histExtra[p] : nullptr;
+        ContactHistory h = joinHistory(hist[p], hx);
         const ContactResult res = evaluateContact<N, T, R, A>(cg, pairs[mati * nm + material[j]], h);
-        hist[p] = {h.shear, h.sliding, h.engaged};
-        if (extra) histExtra[p] = {h.roll, h.maxOverlap};
+        splitHistory(h, hist[p], hx);
         const Vec3 nxft = cross(cg.normal, res.tangentialForce);
         const Vec3 f = cg.normal * res.normalForce + res.tangentialForce;
         onFirst[k] = {f, nxft * (-ci) + res.rollingTorque};
