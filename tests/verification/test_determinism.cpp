@@ -112,3 +112,62 @@ TEST(Determinism, ThreadCountAndSeed) {
   // Another seed places the particles elsewhere: nearly all of them differ.
   EXPECT_GT(differences(one, other), kCount * 9 / 10) << "seed 7 vs seed 8";
 }
+
+// The sums over particles (the kinetic energy; each wall's force, torque,
+// power, work and processed mass) are taken in blocks of 1,024 particles
+// inside the force pass: 2,100 beads thrown sideways and down into a tall
+// box touch its walls over the whole height, so the wall tallies of all
+// three blocks count, and they must add up to the same bits on 1 and 2
+// threads.
+namespace {
+struct Totals {
+  double kinetic = 0;
+  Vec3 force, torque;
+  double power = 0, work = 0, massProcessed = 0;
+  std::size_t wallContacts = 0, particles = 0;
+};
+
+Totals runBlocks(int threads) {
+  const std::string yaml =
+      "simulation: {name: blocks, seed: 3, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}\n"
+      "materials:\n"
+      "  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}\n"
+      "interactions:\n"
+      "  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}\n"
+      "particles:\n"
+      "  bead: {material: glass, shape: sphere, diameter: {distribution: uniform, min: 1.8e-3, max: 2.2e-3}}\n"
+      "walls:\n"
+      "  bin: {type: box, min: [0, 0, 0], max: [0.02, 0.02, 0.14], material: glass}\n"
+      "insert:\n"
+      "  - {particles: bead, count: 2100, velocity: [0.3, 0.2, -0.3], region: {type: box, min: [0, 0, 0], "
+      "max: [0.02, 0.02, 0.1]}}\n"
+      "stages:\n"
+      "  - {name: fall, duration: 1.0}\n";
+  Simulation sim(parseScenario(yaml, "blocks.yaml"), RunOptions{"", threads, false, false, 0});
+  sim.setup();
+  while (sim.steps() < 400) sim.step();
+  const WallState& bin = sim.wallState(0);
+  return {sim.kineticEnergy(), bin.force,      bin.torque,           bin.power,
+          bin.work,           bin.massProcessed, sim.wallContacts(), sim.particles().size()};
+}
+
+bool sameVec(const Vec3& a, const Vec3& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
+}  // namespace
+
+TEST(Determinism, BlockSumsAcrossThreads) {
+  const Totals one = runBlocks(1), two = runBlocks(2);
+  ASSERT_EQ(one.particles, 2100u);
+  // The beads thrown at the +x and +y walls (0.3 and 0.2 m/s for 8.8 ms,
+  // 400 steps of 2.2e-5 s) press on them at every height: the walls are
+  // pushed outwards, by contacts in every block.
+  EXPECT_GT(one.wallContacts, 50u);
+  EXPECT_GT(one.force.x, 0.0);
+  EXPECT_GT(one.force.y, 0.0);
+  EXPECT_GT(one.massProcessed, 0.0);
+  EXPECT_TRUE(same(one.kinetic, two.kinetic)) << one.kinetic << " vs " << two.kinetic;
+  EXPECT_TRUE(sameVec(one.force, two.force)) << one.force.z << " vs " << two.force.z;
+  EXPECT_TRUE(sameVec(one.torque, two.torque));
+  EXPECT_TRUE(same(one.power, two.power));
+  EXPECT_TRUE(same(one.work, two.work));
+  EXPECT_TRUE(same(one.massProcessed, two.massProcessed));
+}

@@ -14,4 +14,10 @@ inline std::size_t& parallelThreshold() {
   return threshold;
 }
 inline bool worthThreads(std::size_t items) { return items >= parallelThreshold(); }
+
+/// Items per block of the step loop's reductions (kinetic energy, wall
+/// forces): each block is summed in item order and the blocks in block
+/// order, so a sum does not depend on the thread count.
+inline constexpr std::size_t kReductionBlock = 1024;
+inline std::size_t reductionBlocks(std::size_t items) { return (items + kReductionBlock - 1) / kReductionBlock; }
 }  // namespace grist

@@ -15,6 +15,11 @@ GRIST_ALWAYS_INLINE void halfKick(Vec3& v, Vec3& w, const Vec3& f, const Vec3& t
   w += t * (halfStep * invInertia);
 }
 
+/// A sphere's kinetic energy, translational and rotational (J).
+GRIST_ALWAYS_INLINE double kineticEnergy(const Vec3& v, const Vec3& w, double mass, double inertia) {
+  return 0.5 * mass * norm2(v) + 0.5 * norm2(w) * inertia;
+}
+
 /// Drift by v dt; returns the displacement.
 GRIST_ALWAYS_INLINE Vec3 drift(Vec3& x, const Vec3& v, double dt) {
   const Vec3 dx = v * dt;

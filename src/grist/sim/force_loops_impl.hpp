@@ -13,6 +13,7 @@
 
 #include "grist/contact/contact_kernel.hpp"
 #include "grist/core/parallel.hpp"
+#include "grist/integrate/velocity_verlet.hpp"
 #include "grist/sim/force_loops.hpp"
 #include "grist/sim/simulation.hpp"
 
@@ -34,8 +35,6 @@ struct ForceLoops {
     const Vec3 g = sim.rigid_ ? Vec3{} : sim.scenario_.gravity;
 
     const Vec3* __restrict pos = P.position.data();
-    const Vec3* __restrict vel = P.velocity.data();
-    const Vec3* __restrict omg = P.omega.data();
     const double* __restrict rad = P.radius.data();
     const double* __restrict mass = P.mass.data();
     const double* __restrict inertia = P.inertia.data();
@@ -69,6 +68,9 @@ struct ForceLoops {
 #pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
     for (long long gi = 0; gi < groups; ++gi) {
       const long long g0 = gi * kGroup, g1 = std::min(n, g0 + kGroup);
+      // Velocities are read-only here (restrict); the gather below writes them.
+      const Vec3* __restrict vel = P.velocity.data();
+      const Vec3* __restrict omg = P.omega.data();
       // This thread's work arrays, grown to the largest group and kept.
       static thread_local std::vector<std::uint32_t> nearPair, nearFirst, apartPair;
       static thread_local std::vector<ForceTorque> firstOf;
@@ -169,46 +171,73 @@ struct ForceLoops {
       }
     }
 
+    // The gather, in the reduction blocks: where this pass also ends the
+    // step (Simulation::computeForces with finishStep: spheres without
+    // bonds), the block's wall narrow phase comes first, and its wall
+    // accounting and second half kick follow while the block is in cache,
+    // its tallies and kinetic energy summed as accountWalls and secondHalf
+    // sum them.
+    const bool finish = sim.finishInForcePass_;
+    const double halfStep = 0.5 * dt;
+    const std::size_t nw = sim.walls_.size();
+    const long long block = static_cast<long long>(kReductionBlock);
+    const long long blocks = static_cast<long long>(reductionBlocks(static_cast<std::size_t>(n)));
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
-    for (long long i = 0; i < n; ++i) {
-      Vec3 f = g * mass[i] + firstSum[i].force;
-      Vec3 t = firstSum[i].torque;
-      const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
-      for (std::uint32_t k = r0; k < r1; ++k) {
-        f += onSecond[k].force;
-        t += onSecond[k].torque;
+    for (long long b = 0; b < blocks; ++b) {
+      const long long i0 = b * block, i1 = std::min(n, i0 + block);
+      if (finish) sim.wallNarrowPhase(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1));
+      for (long long i = i0; i < i1; ++i) {
+        Vec3 f = g * mass[i] + firstSum[i].force;
+        Vec3 t = firstSum[i].torque;
+        const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
+        for (std::uint32_t k = r0; k < r1; ++k) {
+          f += onSecond[k].force;
+          t += onSecond[k].torque;
+        }
+        std::uint32_t touching = 0;
+        const double ri = rad[i], mi = mass[i], Ii = inertia[i];
+        const Vec3 vi = P.velocity[i], wi = P.omega[i];
+        for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
+          if (!W.active[k]) continue;
+          const SurfaceRef& s = sim.surfaces_[W.surface[k]];
+          const WallState& ws = sim.walls_[s.wall];
+          ContactGeometry cg;
+          cg.normal = W.normal[k];
+          cg.overlap = ri - W.distance[k];
+          if (cg.overlap > 0) ++touching;
+          const double ci = ri - 0.5 * cg.overlap;
+          const Vec3 vrel = vi - wallVelocityAt(ws, W.point[k]) - cross(wi * ci, cg.normal);
+          const double vn = dot(vrel, cg.normal);
+          cg.overlapRate = -vn;
+          cg.tangentialVelocity = vrel - cg.normal * vn;
+          cg.relativeOmega = wi - ws.velocity.angular;
+          cg.radius = ri;
+          cg.minRadius = ri;
+          cg.mass = mi;
+          cg.rollingInertia = Ii + mi * ri * ri;
+          cg.dt = dt;
+          const ContactResult res =
+              evaluateContact<N, T, R, A>(cg, pairs[material[i] * nm + s.material], W.history[k]);
+          const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
+          W.force[k] = fw;
+          f += fw;
+          t += cross(cg.normal, res.tangentialForce) * (-ci) + res.rollingTorque;
+        }
+        sim.wallContactsOf_[i] = touching;
+        P.force[i] = f;
+        P.torque[i] = t;
       }
-      std::uint32_t touching = 0;
-      const double ri = rad[i], mi = mass[i], Ii = inertia[i];
-      for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
-        if (!W.active[k]) continue;
-        const SurfaceRef& s = sim.surfaces_[W.surface[k]];
-        const WallState& ws = sim.walls_[s.wall];
-        ContactGeometry cg;
-        cg.normal = W.normal[k];
-        cg.overlap = ri - W.distance[k];
-        if (cg.overlap > 0) ++touching;
-        const double ci = ri - 0.5 * cg.overlap;
-        const Vec3 wi = omg[i];
-        const Vec3 vrel = vel[i] - wallVelocityAt(ws, W.point[k]) - cross(wi * ci, cg.normal);
-        const double vn = dot(vrel, cg.normal);
-        cg.overlapRate = -vn;
-        cg.tangentialVelocity = vrel - cg.normal * vn;
-        cg.relativeOmega = wi - ws.velocity.angular;
-        cg.radius = ri;
-        cg.minRadius = ri;
-        cg.mass = mi;
-        cg.rollingInertia = Ii + mi * ri * ri;
-        cg.dt = dt;
-        const ContactResult res = evaluateContact<N, T, R, A>(cg, pairs[material[i] * nm + s.material], W.history[k]);
-        const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
-        W.force[k] = fw;
-        f += fw;
-        t += cross(cg.normal, res.tangentialForce) * (-ci) + res.rollingTorque;
+      if (finish) {
+        if (nw > 0)
+          sim.tallyWallContacts(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
+                                sim.wallTally_.data() + b * nw);
+        double kinetic = 0;
+        for (long long i = i0; i < i1; ++i) {
+          halfKick(P.velocity[i], P.omega[i], P.force[i], P.torque[i], halfStep, P.invMass[i], P.invInertia[i]);
+          kinetic += kineticEnergy(P.velocity[i], P.omega[i], mass[i], inertia[i]);
+        }
+        sim.kineticOfBlock_[static_cast<std::size_t>(b)] = kinetic;
       }
-      sim.wallContactsOf_[i] = touching;
-      P.force[i] = f;
-      P.torque[i] = t;
     }
   }
 

@@ -14,10 +14,6 @@
 
 namespace grist {
 
-namespace {
-constexpr std::size_t kBlock = 1024;
-}
-
 void Simulation::placeElements(std::size_t first) {
   ParticleStore& P = particles_;
   const BodyStore& B = bodies_;
@@ -104,12 +100,12 @@ void Simulation::secondHalfRigid() {
   BodyStore& B = bodies_;
   const std::size_t nb = B.size();
   const double h = 0.5 * dt_;
-  const std::size_t blocks = (nb + kBlock - 1) / kBlock;
+  const std::size_t blocks = reductionBlocks(nb);
   std::vector<double> partial(blocks, 0.0);
 #pragma omp parallel for schedule(static) if (worthThreads(nb))
   for (std::size_t k = 0; k < blocks; ++k) {
     double s = 0;
-    for (std::size_t b = k * kBlock; b < std::min(nb, (k + 1) * kBlock); ++b) {
+    for (std::size_t b = k * kReductionBlock; b < std::min(nb, (k + 1) * kReductionBlock); ++b) {
       B.velocity[b] += B.force[b] * (h * B.invMass[b]);
       B.angularMomentum[b] += B.torque[b] * h;
       B.omega[b] = B.angularVelocity(b);

@@ -21,19 +21,18 @@ namespace grist {
 
 namespace {
 constexpr std::uint32_t kGone = std::numeric_limits<std::uint32_t>::max();
-constexpr std::size_t kBlock = 1024;
-constexpr double kManySteps = 1e9;  // planned steps above which `check` and `run` warn  // fixed reduction blocks: sums independent of the thread count
+constexpr double kManySteps = 1e9;  // planned steps above which `check` and `run` warn
 
 /// Deterministic parallel sum: fixed blocks summed in parallel, blocks added in order.
 template <class F>
 double blockedSum(std::size_t n, F&& term) {
-  const std::size_t nb = (n + kBlock - 1) / kBlock;
+  const std::size_t nb = reductionBlocks(n);
   std::vector<double> partial(nb, 0.0);
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
   for (std::size_t b = 0; b < nb; ++b) {
     double s = 0;
-    const std::size_t e = std::min(n, (b + 1) * kBlock);
-    for (std::size_t i = b * kBlock; i < e; ++i) s += term(i);
+    const std::size_t e = std::min(n, (b + 1) * kReductionBlock);
+    for (std::size_t i = b * kReductionBlock; i < e; ++i) s += term(i);
     partial[b] = s;
   }
   double total = 0;
@@ -449,14 +448,21 @@ void Simulation::secondHalf() {
     Vec3& v = P.velocity[i];
     Vec3& w = P.omega[i];
     halfKick(v, w, P.force[i], P.torque[i], h, P.invMass[i], P.invInertia[i]);
-    return 0.5 * P.mass[i] * norm2(v) + 0.5 * norm2(w) * P.inertia[i];
+    return grist::kineticEnergy(v, w, P.mass[i], P.inertia[i]);
   });
 }
 
-void Simulation::computeForces(bool advanceBonds) {
-  wallNarrowPhase();
-  phases_.lap(Phase::WallContacts);
+void Simulation::computeForces(bool advanceBonds, bool finishStep) {
+  finishInForcePass_ = finishStep;
+  if (finishStep) {
+    clearWallTally();
+    kineticOfBlock_.assign(reductionBlocks(particles_.size()), 0.0);
+  } else {
+    wallNarrowPhase();
+    phases_.lap(Phase::WallContacts);
+  }
   forceKernel_(*this);
+  finishInForcePass_ = false;
   phases_.lap(Phase::ContactForces);
   // After the pair pass, into the same per-particle sums; a failed bond's
   // pair joins the neighbour list at the next step's rebuild.
@@ -501,16 +507,25 @@ void Simulation::step() {
     rebuild();
     phases_.lap(Phase::NeighborBuild);
   }
-  computeForces();
-  accountWalls();
-  phases_.lap(Phase::WallAccounting);
-  if (rigid_) {
-    reduceToBodies();
-    secondHalfRigid();
+  // Spheres without bonds: the force pass ends the step for each particle.
+  const bool finishInForcePass = !rigid_ && bonds_.empty();
+  computeForces(true, finishInForcePass);
+  if (finishInForcePass) {
+    finishWallAccounting();
+    kinetic_ = 0;
+    for (double k : kineticOfBlock_) kinetic_ += k;
+    phases_.lap(Phase::WallAccounting);
   } else {
-    secondHalf();
+    accountWalls();
+    phases_.lap(Phase::WallAccounting);
+    if (rigid_) {
+      reduceToBodies();
+      secondHalfRigid();
+    } else {
+      secondHalf();
+    }
+    phases_.lap(Phase::Integration);
   }
-  phases_.lap(Phase::Integration);
   if (movingWalls_) {
     driveWallsSecondHalf();
     phases_.lap(Phase::WallMotion);

@@ -261,9 +261,25 @@ class Simulation {
   void driveWallsSecondHalf();
   /// Force, torque, power, work and processed mass per wall, from this step's contacts.
   void accountWalls();
+  /// One block's share (kReductionBlock particles) of a wall's force,
+  /// torque, power and processed mass: blocks are added in order, so the
+  /// totals do not depend on the thread count.
+  struct WallTally {
+    Vec3 force, torque;
+    double power = 0, massProcessed = 0;
+  };
+  void clearWallTally();
+  /// The wall contacts of particles [i0, i1) into their block's tallies (perWall[wall]).
+  void tallyWallContacts(std::size_t i0, std::size_t i1, WallTally* perWall);
+  /// The walls' totals from the block tallies, and the step's work.
+  void finishWallAccounting();
   /// Contact forces, then (unless at setup, where every bond is at rest at
-  /// its reference length) the bonds' (bond_store.hpp).
-  void computeForces(bool advanceBonds = true);
+  /// its reference length) the bonds' (bond_store.hpp). With `finishStep`
+  /// (spheres without bonds: nothing else adds to a particle's force) the
+  /// force pass also takes each particle's wall narrow phase, its wall
+  /// accounting and its second half kick in the same visit
+  /// (ForceLoops::run), one pass over the particles instead of four.
+  void computeForces(bool advanceBonds = true, bool finishStep = false);
   /// The bond store's particle indices and the bonded pairs left out of the
   /// neighbour list just built (before its histories are restored).
   void indexBonds();
@@ -271,6 +287,7 @@ class Simulation {
   /// reach) this step, with their normal, point and distance, and the one
   /// hand-over rule of mesh contact histories (handOverMeshHistory).
   void wallNarrowPhase();
+  void wallNarrowPhase(std::size_t i0, std::size_t i1);  ///< particles [i0, i1) only
   void firstHalf();
   void secondHalf();
   void checkBlowUp();
@@ -320,6 +337,9 @@ class Simulation {
   std::unique_ptr<BreakageProcess> breakage_;     ///< templates with `breakage:`, else null
   std::vector<std::int64_t> brokenIds_;           ///< broken parents the next rebuild drops (sorted)
   ForceKernel forceKernel_ = nullptr;
+  bool finishInForcePass_ = false;      ///< this force pass also kicks (computeForces)
+  std::vector<WallTally> wallTally_;    ///< blocks x walls (accountWalls)
+  std::vector<double> kineticOfBlock_;  ///< the fused second half kick's energy per block
 
   Vec3 domainLo_, domainHi_;
   double skin_ = 0;

@@ -13,12 +13,20 @@
 namespace grist {
 
 void Simulation::wallNarrowPhase() {
-  ParticleStore& P = particles_;
-  WallContactList& W = wallContacts_;
-  const long long n = static_cast<long long>(P.size());
-  const double reachExtra = adhesionReach_;
+  const long long n = static_cast<long long>(particles_.size());
+  const long long blocks = static_cast<long long>(reductionBlocks(static_cast<std::size_t>(n)));
 #pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
-  for (long long i = 0; i < n; ++i) {
+  for (long long b = 0; b < blocks; ++b) {
+    const std::size_t i0 = static_cast<std::size_t>(b) * kReductionBlock;
+    wallNarrowPhase(i0, std::min(particles_.size(), i0 + kReductionBlock));
+  }
+}
+
+void Simulation::wallNarrowPhase(std::size_t i0, std::size_t i1) {
+  const ParticleStore& P = particles_;
+  WallContactList& W = wallContacts_;
+  const double reachExtra = adhesionReach_;
+  for (std::size_t i = i0; i < i1; ++i) {
     const double ri = P.radius[i];
     const double reach = ri + reachExtra;
     const Vec3 xi = P.position[i];
@@ -38,7 +46,8 @@ void Simulation::wallNarrowPhase() {
       const WallState& ws = walls_[s.wall];
       if (!s.mesh) {
         SurfaceHit hit;
-        if (wallSurfaceHit(s, ws, xi, reach, hit) && hit.distance < reach) activate(k, hit.normal, hit.point, hit.distance);
+        if (wallSurfaceHit(s, ws, xi, reach, hit) && hit.distance < reach)
+          activate(k, hit.normal, hit.point, hit.distance);
         else inactive(k);
         ++k;
         continue;

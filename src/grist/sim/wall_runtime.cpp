@@ -181,32 +181,64 @@ void Simulation::driveWallsSecondHalf() {
 }
 
 void Simulation::accountWalls() {
-  for (auto& s : walls_) {
-    s.force = s.torque = Vec3{};
-    s.power = 0;
+  const std::size_t n = particles_.size(), nw = walls_.size();
+  if (nw == 0) return;
+  clearWallTally();
+  // A multi-sphere body's elements share its "touched" bits: one thread.
+  const long long blocks = static_cast<long long>(reductionBlocks(n));
+#pragma omp parallel for schedule(static) if (!rigid_ && worthThreads(n))
+  for (long long b = 0; b < blocks; ++b) {
+    const std::size_t i0 = static_cast<std::size_t>(b) * kReductionBlock;
+    tallyWallContacts(i0, std::min(n, i0 + kReductionBlock), wallTally_.data() + static_cast<std::size_t>(b) * nw);
   }
+  finishWallAccounting();
+}
+
+void Simulation::clearWallTally() {
+  wallTally_.assign(reductionBlocks(particles_.size()) * walls_.size(), WallTally{});
+}
+
+void Simulation::tallyWallContacts(std::size_t i0, std::size_t i1, WallTally* perWall) {
   const WallContactList& W = wallContacts_;
   ParticleStore& P = particles_;
-  for (std::uint32_t i = 0; i + 1 < W.start.size(); ++i)
+  for (std::size_t i = i0; i < i1; ++i)
     for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
       const Vec3& f = W.force[k];  // on the particle
       if (f.x == 0 && f.y == 0 && f.z == 0) continue;
       const int w = surfaces_[W.surface[k]].wall;
-      WallState& s = walls_[w];
-      s.force -= f;
-      s.torque -= cross(W.point[k] - s.velocity.point, f);
-      s.power += dot(f, wallVelocityAt(s, W.point[k]));
+      const WallState& s = walls_[w];
+      WallTally& t = perWall[w];
+      t.force -= f;
+      t.torque -= cross(W.point[k] - s.velocity.point, f);
+      t.power += dot(f, wallVelocityAt(s, W.point[k]));
       const std::uint64_t bit = std::uint64_t{1} << (w & 63);
       if (rigid_) {
         const std::uint32_t b = P.body[i];
         if (!(bodies_.touched[b] & bit)) {
           bodies_.touched[b] |= bit;
-          s.massProcessed += bodies_.mass[b];
+          t.massProcessed += bodies_.mass[b];
         }
       } else if (!(P.touched[i] & bit)) {
         P.touched[i] |= bit;
-        s.massProcessed += P.mass[i];
+        t.massProcessed += P.mass[i];
       }
+    }
+}
+
+void Simulation::finishWallAccounting() {
+  const std::size_t nw = walls_.size();
+  for (auto& s : walls_) {
+    s.force = s.torque = Vec3{};
+    s.power = 0;
+  }
+  for (std::size_t b = 0; b * nw < wallTally_.size(); ++b)
+    for (std::size_t w = 0; w < nw; ++w) {
+      const WallTally& t = wallTally_[b * nw + w];
+      WallState& s = walls_[w];
+      s.force += t.force;
+      s.torque += t.torque;
+      s.power += t.power;
+      s.massProcessed += t.massProcessed;
     }
   // Trapezoidal rule over the step.
   for (auto& s : walls_) {
