@@ -67,7 +67,7 @@ set(GRIST_EXAMPLES drum_spheres funnel_flow moist_beads_adhesion rice_hopper_fil
                    rig_piston_press rig_rotating_drum rig_tilting_plate rig_wedge_hopper settle_demo
                    wheat_measuring_cylinder rice_hopper_fill_quick beverloo_bin
                    rice_drum corn_drum corn_bulk_density rice_restitution_drop corn_tilting_plate
-                   rice_compression rice_lifted_cylinder rice_lifted_cylinder_full_tube rice_wedge_hopper corn_drop_weight bonded_maize_kernel
+                   rice_compression rice_lifted_cylinder rice_lifted_cylinder_full_tube rice_wedge_hopper rice_wedge_hopper_5000 corn_drop_weight bonded_maize_kernel
                    rice_compression_breakage bonded_wheat_kernel maize_impact_cutting wheat_impact_cutting
                    barley_impact_cutting)
 foreach(example ${GRIST_EXAMPLES})
