@@ -7,7 +7,9 @@
 namespace grist {
 class Simulation;
 struct PairParams;
-using ForceKernel = void (*)(Simulation&);
+/// The contact-force pass; with finishStep it also ends the step for each
+/// particle (Simulation::computeForces).
+using ForceKernel = void (*)(Simulation&, bool finishStep);
 /// The instantiation for the run's pairs: per slot, the model every active
 /// pair shares, or AnyModel where they differ.
 ForceKernel selectForceKernel(std::span<const PairParams> pairs);

@@ -21,7 +21,7 @@ namespace grist {
 
 struct ForceLoops {
   template <class N, class T, class R, class A>
-  static void run(Simulation& sim) {
+  static void run(Simulation& sim, bool finish) {
     ParticleStore& P = sim.particles_;
     NeighborList& L = sim.neighbors_;
     WallContactList& W = sim.wallContacts_;
@@ -177,7 +177,6 @@ struct ForceLoops {
     // accounting and second half kick follow while the block is in cache,
     // its tallies and kinetic energy summed as accountWalls and secondHalf
     // sum them.
-    const bool finish = sim.finishInForcePass_;
     const double halfStep = 0.5 * dt;
     const std::size_t nw = sim.walls_.size();
     const long long block = static_cast<long long>(kReductionBlock);

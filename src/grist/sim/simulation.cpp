@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "grist/core/constants.hpp"
 #include "grist/integrate/timestep.hpp"
@@ -453,7 +454,6 @@ void Simulation::secondHalf() {
 }
 
 void Simulation::computeForces(bool advanceBonds, bool finishStep) {
-  finishInForcePass_ = finishStep;
   if (finishStep) {
     clearWallTally();
     kineticOfBlock_.assign(reductionBlocks(particles_.size()), 0.0);
@@ -461,8 +461,7 @@ void Simulation::computeForces(bool advanceBonds, bool finishStep) {
     wallNarrowPhase();
     phases_.lap(Phase::WallContacts);
   }
-  forceKernel_(*this);
-  finishInForcePass_ = false;
+  forceKernel_(*this, finishStep);
   phases_.lap(Phase::ContactForces);
   // After the pair pass, into the same per-particle sums; a failed bond's
   // pair joins the neighbour list at the next step's rebuild.
@@ -512,8 +511,7 @@ void Simulation::step() {
   computeForces(true, finishInForcePass);
   if (finishInForcePass) {
     finishWallAccounting();
-    kinetic_ = 0;
-    for (double k : kineticOfBlock_) kinetic_ += k;
+    kinetic_ = std::accumulate(kineticOfBlock_.begin(), kineticOfBlock_.end(), 0.0);  // in block order
     phases_.lap(Phase::WallAccounting);
   } else {
     accountWalls();

@@ -337,7 +337,6 @@ class Simulation {
   std::unique_ptr<BreakageProcess> breakage_;     ///< templates with `breakage:`, else null
   std::vector<std::int64_t> brokenIds_;           ///< broken parents the next rebuild drops (sorted)
   ForceKernel forceKernel_ = nullptr;
-  bool finishInForcePass_ = false;      ///< this force pass also kicks (computeForces)
   std::vector<WallTally> wallTally_;    ///< blocks x walls (accountWalls)
   std::vector<double> kineticOfBlock_;  ///< the fused second half kick's energy per block
 
