@@ -3,12 +3,16 @@
 // steps (bed mostly settled), peak memory and the final state, as JSON.
 // "particles" are spheres; with multi-sphere grains the body figures follow.
 // Usage: grist_settle_bench SCENARIO [--steps N] [--threads T] [--profile]
+//                           [--from CHECKPOINT]
+// --from starts the timed steps from a checkpoint of SCENARIO (a settled bed,
+// say) instead of its insertion.
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstring>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "grist/analysis/bulk_measures.hpp"
@@ -21,17 +25,24 @@ int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // as grist run does; OMP_WAIT_POLICY=active measures spinning
   grist::returnLargeBlocksToTheSystem();
   if (argc < 2) {
-    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile]\n", argv[0]);
+    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile] [--from CHECKPOINT]\n", argv[0]);
     return 2;
   }
   long long steps = 20000;
   int threads = 1;
-  for (int k = 2; k + 1 < argc; k += 2) {
-    if (!std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[k + 1]);
-    if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
-  }
+  std::string from;
   bool profile = false;
-  for (int k = 2; k < argc; ++k) profile = profile || !std::strcmp(argv[k], "--profile");
+  for (int k = 2; k < argc; ++k) {
+    const bool hasValue = k + 1 < argc;
+    if (!std::strcmp(argv[k], "--profile")) profile = true;
+    else if (hasValue && !std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[++k]);
+    else if (hasValue && !std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[++k]);
+    else if (hasValue && !std::strcmp(argv[k], "--from")) from = argv[++k];
+    else {
+      fmt::print(stderr, "error: unknown or incomplete argument '{}'\n", argv[k]);
+      return 2;
+    }
+  }
   try {
     grist::Scenario s = grist::loadScenario(argv[1]);
     grist::RunOptions o;
@@ -40,7 +51,8 @@ int main(int argc, char** argv) {
     o.writeOutput = false;
     o.profile = profile;
     grist::Simulation sim(std::move(s), o);
-    sim.setup();
+    if (from.empty()) sim.setup();
+    else sim.restoreCheckpoint(from);
     using Clock = std::chrono::steady_clock;
     const long long split = steps / 4;
     const auto t0 = Clock::now();
@@ -60,6 +72,7 @@ int main(int argc, char** argv) {
     }
     nlohmann::json r;
     r["scenario"] = argv[1];
+    if (!from.empty()) r["from_checkpoint"] = from;
     r["threads"] = omp_get_max_threads();
     r["particles"] = P.size();
     r["steps"] = steps;

@@ -27,12 +27,12 @@ constexpr long long kSteps = 2000;
 // and the neighbour lists are rebuilt (particles are re-sorted) many times.
 struct State {
   std::vector<Vec3> x, v, w;
-  std::size_t contacts = 0;
+  std::size_t contacts = 0, candidates = 0;
   long long rebuilds = 0;
   int threadsUsed = 0;
 };
 
-State runScenario(unsigned seed, int threads) {
+State runScenario(unsigned seed, int threads, int skipApart = -1) {
   const std::string yaml =
       "simulation: {name: det, seed: " + std::to_string(seed) +
       ", gravity: [0, 0, -9.81], timestep: {auto: 0.2}}\n"
@@ -54,7 +54,9 @@ State runScenario(unsigned seed, int threads) {
       "  - {name: fall, duration: 1.0}\n";
   // Threshold 0: fork threads even for this small system, so the 2-thread run
   // really splits every loop (grist/core/parallel.hpp).
-  Simulation sim(parseScenario(yaml, "det.yaml"), RunOptions{"", threads, false, false, 0});
+  RunOptions o{"", threads, false, false, 0};
+  o.skipApart = skipApart;
+  Simulation sim(parseScenario(yaml, "det.yaml"), o);
   State s;
   s.threadsUsed = omp_get_max_threads();
   sim.setup();
@@ -170,4 +172,133 @@ TEST(Determinism, BlockSumsAcrossThreads) {
   EXPECT_TRUE(same(one.power, two.power));
   EXPECT_TRUE(same(one.work, two.work));
   EXPECT_TRUE(same(one.massProcessed, two.massProcessed));
+}
+
+// The pair loop may pass over candidate pairs that are apart and hold no
+// force and no history (NeighborList::skipApart, chosen at each rebuild from
+// the share of contacts). Passing over them or not must give the same bits:
+// forced both ways, on the bed of beads above (contacts made and broken,
+// EPSD rolling springs) and on multi-sphere grains, whose candidates are
+// mostly apart. A pair that parts and is not cleared, or one in range whose
+// flag is not set, leaves a stale force and fails this.
+namespace {
+State runGrains(int skipApart) {
+  const std::string yaml =
+      "simulation: {name: grains, seed: 5, gravity: [0, 0, -9.81], timestep: {auto: 0.2}, skin: 0.4}\n"
+      "materials:\n"
+      "  rice: {density: 1500, youngs_modulus: 5.0e6, poisson_ratio: 0.25}\n"
+      "interactions:\n"
+      "  - {between: [rice, rice], restitution: 0.5, static_friction: 0.4, rolling_friction: 0.1}\n"
+      "contact_model: {normal: hertz_mindlin, rolling: epsd}\n"
+      "particles:\n"
+      "  grain: {material: rice, shape: multisphere, axisymmetric: {length: 6.0e-3, aspect_ratio: 3, spheres: 7}}\n"
+      "walls:\n"
+      "  bin: {type: box, min: [0, 0, 0], max: [0.03, 0.03, 0.05], material: rice}\n"
+      "insert:\n"
+      "  - {particles: grain, count: 250, velocity: [0, 0, -0.5], region: {type: box, min: [0, 0, 0], max: [0.03, "
+      "0.03, 0.025]}}\n"
+      "stages:\n"
+      "  - {name: fall, duration: 1.0}\n";
+  RunOptions o{"", 1, false, false, 0};
+  o.skipApart = skipApart;
+  Simulation sim(parseScenario(yaml, "grains.yaml"), o);
+  sim.setup();
+  while (sim.steps() < 5000) sim.step();
+  State s;
+  const ParticleStore& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    s.x.push_back(P.position[i]);
+    s.v.push_back(P.velocity[i]);
+    s.w.push_back(P.omega[i]);
+  }
+  s.contacts = sim.particleContacts();
+  s.rebuilds = sim.rebuilds();
+  s.candidates = sim.pairCandidates();
+  return s;
+}
+}  // namespace
+
+TEST(Determinism, PassingOverApartPairs) {
+  const State dense = runScenario(7, 1, 0), skipping = runScenario(7, 1, 1), chosen = runScenario(7, 2, -1);
+  EXPECT_GT(dense.contacts, static_cast<std::size_t>(kCount));
+  EXPECT_EQ(differences(dense, skipping), 0) << "beads: every pair evaluated vs apart ones passed over";
+  EXPECT_EQ(differences(dense, chosen), 0) << "beads: chosen at each rebuild, two threads";
+
+  const State g0 = runGrains(0), g1 = runGrains(1);
+  std::printf("grains: %zu sphere contacts, %zu candidate pairs, %lld rebuilds\n", g0.contacts, g0.candidates,
+              g0.rebuilds);
+  ASSERT_EQ(g0.x.size(), g1.x.size());
+  EXPECT_GT(g0.contacts, 150u);  // the grains landed on one another
+  EXPECT_GT(g0.candidates, 4 * g0.contacts);  // candidates mostly apart
+  EXPECT_GT(g0.rebuilds, 5);
+  int diff = 0;
+  for (std::size_t k = 0; k < g0.x.size(); ++k)
+    for (int c = 0; c < 3; ++c)
+      diff += !(same(g0.x[k][c], g1.x[k][c]) && same(g0.v[k][c], g1.v[k][c]) && same(g0.w[k][c], g1.w[k][c]));
+  EXPECT_EQ(diff, 0) << "grains: every pair evaluated vs apart ones passed over";
+}
+
+// One candidate pair through several bounces within one neighbour list (a
+// skin of a diameter, no rebuild): each time the bead parts from the one
+// below, its history must be cleared, which needs its flag set while it
+// touched. Walton-Braun's loading history (the largest overlap) is what
+// would survive: Hertz and Mindlin end a contact at zero force and a spring
+// cut to zero by Coulomb's limit, so under them a stale slot holds zeros.
+// Forced both ways, the same bits.
+namespace {
+struct Bounce {
+  Vec3 xTop, vTop, xBottom, vBottom;
+  int onsets = 0;
+  long long rebuilds = 0;
+};
+
+Bounce runBounce(int skipApart) {
+  const std::string yaml =
+      "simulation: {name: bounce, seed: 1, gravity: [0, 0, -9.81], timestep: {auto: 0.2}, skin: 1.0}\n"
+      "materials:\n"
+      "  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}\n"
+      "interactions:\n"
+      "  - {between: [glass, glass], restitution: 0.8, static_friction: 0.3}\n"
+      "contact_model: {normal: hysteretic_linear, stiffness: 100}\n"
+      "particles:\n"
+      "  bead: {material: glass, shape: sphere, diameter: 2.0e-3}\n"
+      "walls:\n"
+      "  bin: {type: box, min: [0, 0, 0], max: [0.02, 0.02, 0.02], material: glass}\n"
+      "insert:\n"
+      "  - {particles: bead, at: [[0.01, 0.01, 1.0e-3], [0.01, 0.01, 3.3e-3]]}\n"
+      "stages:\n"
+      "  - {name: bounce, duration: 1.0}\n";
+  RunOptions o{"", 1, false, false, 0};
+  o.skipApart = skipApart;
+  Simulation sim(parseScenario(yaml, "bounce.yaml"), o);
+  sim.setup();
+  Bounce b;
+  bool touching = false;
+  while (sim.steps() < 12000) {
+    sim.step();
+    const bool now = sim.particleContacts() > 0;
+    b.onsets += now && !touching;
+    touching = now;
+  }
+  const ParticleStore& P = sim.particles();
+  const long long top = sim.indexOf(1), bottom = sim.indexOf(0);
+  b.xTop = P.position[top];
+  b.vTop = P.velocity[top];
+  b.xBottom = P.position[bottom];
+  b.vBottom = P.velocity[bottom];
+  b.rebuilds = sim.rebuilds();
+  return b;
+}
+}  // namespace
+
+TEST(Determinism, BouncesWithinOneList) {
+  const Bounce dense = runBounce(0), skipping = runBounce(1);
+  std::printf("bounce: %d contacts begun, %lld neighbour builds\n", dense.onsets, dense.rebuilds);
+  EXPECT_GE(dense.onsets, 3);
+  EXPECT_EQ(dense.rebuilds, skipping.rebuilds);
+  EXPECT_LE(dense.rebuilds, 1);  // every bounce on the list of the first build
+  EXPECT_TRUE(sameVec(dense.xTop, skipping.xTop)) << dense.xTop.z << " vs " << skipping.xTop.z;
+  EXPECT_TRUE(sameVec(dense.vTop, skipping.vTop)) << dense.vTop.z << " vs " << skipping.vTop.z;
+  EXPECT_TRUE(sameVec(dense.xBottom, skipping.xBottom)) << dense.xBottom.z << " vs " << skipping.xBottom.z;
+  EXPECT_TRUE(sameVec(dense.vBottom, skipping.vBottom)) << dense.vBottom.z << " vs " << skipping.vBottom.z;
 }

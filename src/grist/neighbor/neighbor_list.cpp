@@ -65,6 +65,7 @@ void finishList(NeighborList& list, std::uint32_t n) {
   else list.historyExtra.clear();
   list.firstSum.resize(n);
   list.onSecond.resize(np);
+  list.mayHold.assign(np, 1);  // the slots hold the old layout's forces
 }
 }  // namespace
 
@@ -117,6 +118,7 @@ void buildNeighborList(const CellGrid& grid, const std::vector<std::uint32_t>& c
   reserveWithRoom(list.history, np);
   if (list.keepsExtra) reserveWithRoom(list.historyExtra, np);
   reserveWithRoom(list.onSecond, np);
+  reserveWithRoom(list.mayHold, np);
   // chunks holds exactly this build's threads (resized in the region).
   for (const auto& c : chunks) list.partner.insert(list.partner.end(), c.begin(), c.end());
   finishList(list, n);

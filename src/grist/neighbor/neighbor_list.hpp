@@ -74,6 +74,15 @@ struct NeighborList {
   /// and what pair p puts on j (reverse order, slot reverseSlot[p]), so j
   /// gathers contiguous memory, no indirection.
   std::vector<ForceTorque> firstSum, onSecond;
+  /// 0 where pair p's slot in onSecond is zero and its history empty, so the
+  /// pair loop may pass over it while it stays apart; 1 where either may not
+  /// be (set for every pair by a build and by setHistory, and while
+  /// skipApart by the pair loop for a pair in range). A bed of multi-sphere grains has twenty apart candidates
+  /// to each contact (docs/performance.md).
+  std::vector<std::uint8_t> mayHold;
+  /// Whether the pair loop reads and keeps mayHold (Simulation::rebuild
+  /// decides; a build sets every mayHold, so either choice is valid).
+  bool skipApart = false;
 
   /// Work arrays of the build and the history transfer, kept between
   /// rebuilds: allocated afresh, they went back to the OS and page-faulted in
@@ -102,6 +111,7 @@ struct NeighborList {
   bool setHistory(std::size_t p, const ContactHistory& h) {
     if (!keepsExtra && !PairHistoryExtra{h.roll, h.maxOverlap}.empty()) return false;
     splitHistory(h, history[p], keepsExtra ? &historyExtra[p] : nullptr);
+    mayHold[p] = 1;
     return true;
   }
 };

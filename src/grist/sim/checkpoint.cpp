@@ -323,6 +323,7 @@ void Simulation::restoreCheckpointBytes(const std::string& bytes, const std::str
   }
   buildNeighborList(grid_, cellStart_, cellOfParticle_, positionAtBuild_, breakage_ ? radiusAtBuild_ : P.radius,
                     listSkin_, neighbors_, rigid_ ? P.body.data() : nullptr);
+  neighbors_.skipApart = options_.skipApart > 0;  // until the next rebuild chooses
   if (rigid_) indexBodyElements();
   if (!bonds_.empty()) {
     // The pairs left out at the last build, as stored (a bond that broke

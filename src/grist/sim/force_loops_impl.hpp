@@ -9,6 +9,7 @@
 // instantiate it.
 #pragma once
 #include <algorithm>
+#include <type_traits>
 #include <vector>
 
 #include "grist/contact/contact_kernel.hpp"
@@ -49,6 +50,7 @@ struct ForceLoops {
     const bool extra = detail::ownsExtraHistory<N, T, R, A>() && L.keepsExtra;
     ForceTorque* __restrict firstSum = L.firstSum.data();
     ForceTorque* __restrict onSecond = L.onSecond.data();
+    std::uint8_t* __restrict mayHold = L.mayHold.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
 
     // In groups of kGroup particles, three passes. (1) Each candidate pair
@@ -64,9 +66,16 @@ struct ForceLoops {
     // grains), and every group writes only its own slots, so the schedule
     // cannot change the result.
     constexpr long long kGroup = 64;
+    constexpr std::uint32_t kAhead = 6;  // pairs in range fetched ahead (skipApart)
     const long long groups = (n + kGroup - 1) / kGroup;
-#pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
-    for (long long gi = 0; gi < groups; ++gi) {
+    // One group; Skip: whether the list's mayHold flags are read and kept
+    // (NeighborList::skipApart), a compile-time choice so the dense bed's
+    // loop stays as tight as without them.
+    // The pointers captured by value: by reference, each use loads them
+    // through the closure. (The stores themselves by reference: by value
+    // they would be copied.)
+    auto group = [=, &sim, &P, &L, &W](long long gi, auto skipTag) {
+      constexpr bool Skip = decltype(skipTag)::value;
       const long long g0 = gi * kGroup, g1 = std::min(n, g0 + kGroup);
       // Velocities are read-only here (restrict); the gather below writes them.
       const Vec3* __restrict vel = P.velocity.data();
@@ -96,11 +105,15 @@ struct ForceLoops {
           const std::uint32_t j = partner[p];
           const double range = ri + rad[j] + reach;
           const bool inRange = norm2(xi - pos[j]) < range * range;
+          // A pair apart whose slot and history are already zero needs
+          // nothing (mayHold): only those that have just parted are listed.
+          std::uint32_t held = 1;
+          if constexpr (Skip) held = mayHold[p];
           nearP[nNear] = p;
           nearI[nNear] = static_cast<std::uint32_t>(i);
           apartP[nApart] = p;
           nNear += inRange ? 1 : 0;
-          nApart += inRange ? 0 : 1;
+          nApart += inRange ? 0 : held;
         }
       }
       nearStart[static_cast<std::size_t>(g1 - g0)] = nNear;
@@ -109,9 +122,21 @@ struct ForceLoops {
         onSecond[slot[p]] = ForceTorque{};
         if (!hist[p].empty()) hist[p] = PairHistory{};
         if (extra && !histExtra[p].empty()) histExtra[p] = PairHistoryExtra{};
+        if constexpr (Skip) mayHold[p] = 0;
       }
       for (std::uint32_t k = 0; k < nNear; ++k) {
         const std::uint32_t p = nearP[k], i = nearI[k];
+        if constexpr (Skip) {
+          // The few pairs in range lie far apart in the pair arrays: fetch
+          // what a later one reads while this one is evaluated.
+          mayHold[p] = 1;
+          if (k + kAhead < nNear) {
+            const std::uint32_t pa = nearP[k + kAhead];
+            __builtin_prefetch(&hist[pa]);
+            __builtin_prefetch(&onSecond[slot[pa]], 1);
+            if (extra) __builtin_prefetch(&histExtra[pa]);
+          }
+        }
         const std::uint32_t j = partner[p];
         const Vec3 xi = pos[i], vi = vel[i], wi = omg[i];
         const double ri = rad[i], mi = mass[i], Ii = inertia[i];
@@ -169,6 +194,12 @@ struct ForceLoops {
         }
         firstSum[i] = {fi, ti};
       }
+    };
+    const bool skip = L.skipApart;
+#pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
+    for (long long gi = 0; gi < groups; ++gi) {
+      if (skip) group(gi, std::true_type{});
+      else group(gi, std::false_type{});
     }
 
     // The gather, in the reduction blocks: where this pass also ends the

@@ -321,6 +321,8 @@ void Simulation::rebuild() {
   oldToNew.assign(n, kGone);
   for (std::uint32_t k = 0; k < order.size(); ++k) oldToNew[order[k]] = k;
 
+  // The last step's contacts, before the reorder resets their counts.
+  const std::size_t touching = particleContacts();
   // Detach contact histories, reorder the particles, rebuild, re-attach.
   SavedHistory& saved = sc.saved;
   collectHistory(neighbors_, saved);
@@ -331,6 +333,11 @@ void Simulation::rebuild() {
   if (rigid_) indexBodyElements();
   if (!bonds_.empty()) indexBonds();
   restoreHistory(saved, oldToNew, neighbors_);
+  // Where the candidates apart outnumber the contacts three to one (a bed of
+  // multi-sphere grains, a loose fall), the pair loop passes over the apart
+  // pairs that hold nothing; in a dense bed of spheres writing their zeros
+  // costs less than asking (docs/performance.md). Either way, the same forces.
+  neighbors_.skipApart = options_.skipApart < 0 ? 4 * touching < neighbors_.pairs() : options_.skipApart > 0;
 
   buildWallCandidates(&oldToNew);
 

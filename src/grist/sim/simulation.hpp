@@ -84,6 +84,10 @@ struct RunOptions {
   /// Fewest items for which a loop forks threads (grist/core/parallel.hpp); < 0 keeps the default.
   long long parallelThreshold = -1;
   bool profile = false;  ///< time the phases of the step loop (sim/phase_timer.hpp)
+  /// Whether the pair loop passes over apart pairs that hold nothing
+  /// (NeighborList::skipApart): -1 chosen at each rebuild, 0 never, 1
+  /// always. It changes the speed only; tests hold it fixed to show that.
+  int skipApart = -1;
 };
 
 /// Where a run stands between steps: which stage, since when, output and
