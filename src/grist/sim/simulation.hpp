@@ -139,7 +139,7 @@ struct DerivedNumbers {
 
 /// State bytes per sphere and per candidate pair (docs/performance.md), and
 /// the candidate pairs expected per sphere in a dense bed (half list, skin 0.1 d).
-inline constexpr double kBytesPerSphere = 200, kBytesPerPair = 124, kPairsPerSphere = 4;
+inline constexpr double kBytesPerSphere = 200, kBytesPerPair = 125, kPairsPerSphere = 4;
 
 class Simulation {
  public:
