@@ -8,6 +8,7 @@
 #include <bit>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,17 @@
 using namespace grist;
 
 namespace {
+
+// A simulation of the scenario text, set up, on `threads` threads forked
+// even for a small system (threshold 0, grist/core/parallel.hpp), with the
+// pair loop's passing over apart pairs as given (RunOptions::skipApart).
+std::unique_ptr<Simulation> setUp(const std::string& yaml, const std::string& file, int threads, int skipApart) {
+  RunOptions o{"", threads, false, false, 0};
+  o.skipApart = skipApart;
+  auto sim = std::make_unique<Simulation>(parseScenario(yaml, file), o);
+  sim->setup();
+  return sim;
+}
 
 constexpr int kCount = 300;
 constexpr long long kSteps = 2000;
@@ -52,14 +64,11 @@ State runScenario(unsigned seed, int threads, int skipApart = -1) {
       "0.02, 0.018]}}\n"
       "stages:\n"
       "  - {name: fall, duration: 1.0}\n";
-  // Threshold 0: fork threads even for this small system, so the 2-thread run
-  // really splits every loop (grist/core/parallel.hpp).
-  RunOptions o{"", threads, false, false, 0};
-  o.skipApart = skipApart;
-  Simulation sim(parseScenario(yaml, "det.yaml"), o);
+  // Threshold 0: the 2-thread run really splits every loop.
+  auto run = setUp(yaml, "det.yaml", threads, skipApart);
+  Simulation& sim = *run;
   State s;
   s.threadsUsed = omp_get_max_threads();
-  sim.setup();
   while (sim.steps() < kSteps) sim.step();
   const ParticleStore& P = sim.particles();
   for (int id = 0; id < kCount; ++id) {
@@ -145,8 +154,8 @@ Totals runBlocks(int threads) {
       "max: [0.02, 0.02, 0.1]}}\n"
       "stages:\n"
       "  - {name: fall, duration: 1.0}\n";
-  Simulation sim(parseScenario(yaml, "blocks.yaml"), RunOptions{"", threads, false, false, 0});
-  sim.setup();
+  auto run = setUp(yaml, "blocks.yaml", threads, -1);
+  Simulation& sim = *run;
   while (sim.steps() < 400) sim.step();
   const WallState& bin = sim.wallState(0);
   return {sim.kineticEnergy(), bin.force,      bin.torque,           bin.power,
@@ -199,10 +208,8 @@ State runGrains(int skipApart) {
       "0.03, 0.025]}}\n"
       "stages:\n"
       "  - {name: fall, duration: 1.0}\n";
-  RunOptions o{"", 1, false, false, 0};
-  o.skipApart = skipApart;
-  Simulation sim(parseScenario(yaml, "grains.yaml"), o);
-  sim.setup();
+  auto run = setUp(yaml, "grains.yaml", 1, skipApart);
+  Simulation& sim = *run;
   while (sim.steps() < 5000) sim.step();
   State s;
   const ParticleStore& P = sim.particles();
@@ -268,10 +275,8 @@ Bounce runBounce(int skipApart) {
       "  - {particles: bead, at: [[0.01, 0.01, 1.0e-3], [0.01, 0.01, 3.3e-3]]}\n"
       "stages:\n"
       "  - {name: bounce, duration: 1.0}\n";
-  RunOptions o{"", 1, false, false, 0};
-  o.skipApart = skipApart;
-  Simulation sim(parseScenario(yaml, "bounce.yaml"), o);
-  sim.setup();
+  auto run = setUp(yaml, "bounce.yaml", 1, skipApart);
+  Simulation& sim = *run;
   Bounce b;
   bool touching = false;
   while (sim.steps() < 12000) {
