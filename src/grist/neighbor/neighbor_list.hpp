@@ -77,8 +77,8 @@ struct NeighborList {
   /// 0 where pair p's slot in onSecond is zero and its history empty, so the
   /// pair loop may pass over it while it stays apart; 1 where either may not
   /// be (set for every pair by a build and by setHistory, and while
-  /// skipApart by the pair loop for a pair in range). A bed of multi-sphere grains has twenty apart candidates
-  /// to each contact (docs/performance.md).
+  /// skipApart by the pair loop for a pair in range). A bed of multi-sphere
+  /// grains has twenty apart candidates to each contact (docs/performance.md).
   std::vector<std::uint8_t> mayHold;
   /// Whether the pair loop reads and keeps mayHold (Simulation::rebuild
   /// decides; a build sets every mayHold, so either choice is valid).

@@ -70,10 +70,9 @@ struct ForceLoops {
     const long long groups = (n + kGroup - 1) / kGroup;
     // One group; Skip: whether the list's mayHold flags are read and kept
     // (NeighborList::skipApart), a compile-time choice so the dense bed's
-    // loop stays as tight as without them.
-    // The pointers captured by value: by reference, each use loads them
-    // through the closure. (The stores themselves by reference: by value
-    // they would be copied.)
+    // loop stays as tight as without them. The pointers are captured by
+    // value (by reference each use loads them through the closure), the
+    // stores by reference (by value they would be copied).
     auto group = [=, &sim, &P, &L, &W](long long gi, auto skipTag) {
       constexpr bool Skip = decltype(skipTag)::value;
       const long long g0 = gi * kGroup, g1 = std::min(n, g0 + kGroup);
