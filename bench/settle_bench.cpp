@@ -3,15 +3,20 @@
 // steps (bed mostly settled), peak memory and the final state, as JSON.
 // "particles" are spheres; with multi-sphere grains the body figures follow.
 // Usage: grist_settle_bench SCENARIO [--steps N] [--threads T] [--profile]
-//                           [--from CHECKPOINT]
+//                           [--from CHECKPOINT] [--skip-apart 0|1]
 // --from starts the timed steps from a checkpoint of SCENARIO (a settled bed,
-// say) instead of its insertion.
+// say) instead of its insertion. --skip-apart forces the pair loop to pass
+// over apart pairs that hold nothing (1) or not (0) instead of choosing at
+// each rebuild (NeighborList::skipApart).
 #include <fmt/format.h>
+#include <malloc.h>
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <nlohmann/json.hpp>
 
@@ -21,23 +26,36 @@
 #include "grist/scenario/scenario.hpp"
 #include "grist/sim/simulation.hpp"
 
+namespace {
+/// The process's resident memory now (MiB), from /proc/self/statm.
+double residentMib() {
+  std::ifstream statm("/proc/self/statm");
+  long long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1048576.0;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // as grist run does; OMP_WAIT_POLICY=active measures spinning
   grist::returnLargeBlocksToTheSystem();
   if (argc < 2) {
-    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile] [--from CHECKPOINT]\n", argv[0]);
+    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile] [--from CHECKPOINT] [--skip-apart 0|1]\n", argv[0]);
     return 2;
   }
   long long steps = 20000;
   int threads = 1;
   std::string from;
   bool profile = false;
+  int skipApart = -1;  // RunOptions::skipApart: chosen at each rebuild unless forced
   for (int k = 2; k < argc; ++k) {
     const bool hasValue = k + 1 < argc;
     if (!std::strcmp(argv[k], "--profile")) profile = true;
     else if (hasValue && !std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[++k]);
     else if (hasValue && !std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[++k]);
     else if (hasValue && !std::strcmp(argv[k], "--from")) from = argv[++k];
+    else if (hasValue && !std::strcmp(argv[k], "--skip-apart") && (!std::strcmp(argv[k + 1], "0") || !std::strcmp(argv[k + 1], "1")))
+      skipApart = std::atoi(argv[++k]);
     else {
       fmt::print(stderr, "error: unknown or incomplete argument '{}'\n", argv[k]);
       return 2;
@@ -50,9 +68,14 @@ int main(int argc, char** argv) {
     o.progress = false;
     o.writeOutput = false;
     o.profile = profile;
+    o.skipApart = skipApart;
     grist::Simulation sim(std::move(s), o);
     if (from.empty()) sim.setup();
     else sim.restoreCheckpoint(from);
+    // A scenario of explicit positions (bench/settle_scaling.py --settled)
+    // parses into far more memory than the run keeps: hand it back so that
+    // the resident size at the end is the run's own.
+    malloc_trim(0);
     using Clock = std::chrono::steady_clock;
     const long long split = steps / 4;
     const auto t0 = Clock::now();
@@ -115,6 +138,7 @@ int main(int argc, char** argv) {
     rusage ru{};
     getrusage(RUSAGE_SELF, &ru);
     r["peak_memory_mib"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+    r["resident_memory_mib"] = residentMib();
     fmt::print("{}\n", r.dump(2));
   } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
