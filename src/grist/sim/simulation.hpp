@@ -137,9 +137,13 @@ struct DerivedNumbers {
   std::vector<std::string> warnings;
 };
 
-/// State bytes per sphere and per candidate pair (docs/performance.md), and
-/// the candidate pairs expected per sphere in a dense bed (half list, skin 0.1 d).
-inline constexpr double kBytesPerSphere = 200, kBytesPerPair = 125, kPairsPerSphere = 4;
+/// Resident bytes per sphere and per candidate pair, state and the rebuild's
+/// kept work arrays together, and the candidate pairs expected per sphere in
+/// a dense bed (half list, skin 0.1 d). Fitted to the settle bed resident at
+/// 2,000,000 spheres, falling (0.25 pairs a sphere, 534 bytes) and settled
+/// (3.64, 1,235 bytes): 483 + 207 a pair; a pair rounded up for the rolling
+/// spring and its copy at a rebuild (docs/performance.md, "Memory").
+inline constexpr double kBytesPerSphere = 480, kBytesPerPair = 250, kPairsPerSphere = 4;
 
 class Simulation {
  public:
