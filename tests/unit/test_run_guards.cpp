@@ -106,12 +106,29 @@ TEST(RunGuards, BlowUpStopsWithStepParticleAndCause) {
   }
 }
 
+TEST(RunGuards, MemoryEstimateGrowsWithTheCubeOfTheNeighbourReach) {
+  // The candidate pairs a sphere holds are its neighbours within a centre
+  // distance d (1 + skin): a skin of 0.3 d instead of 0.1 d reaches
+  // (1.3 / 1.1)^3 = 1.65 times as many (the 5,000-grain hopper, skin 0.3,
+  // holds 6.0 pairs a sphere against the settle bed's 3.6 at 0.1).
+  auto estimate = [](const std::string& skin) {
+    std::string yaml = scenario("{auto: 0.2}");
+    yaml.replace(yaml.find("timestep:"), 0, "skin: " + skin + ", ");
+    const auto d = grist::Simulation::derive(grist::parseScenario(yaml, "skin.yaml"));
+    EXPECT_EQ(d.expectedSpheres, 1);
+    return d.estimatedMemory;
+  };
+  const double pairs01 = estimate("0.1") - grist::kBytesPerSphere, pairs03 = estimate("0.3") - grist::kBytesPerSphere;
+  EXPECT_NEAR(pairs01, grist::kPairsPerSphere * grist::kBytesPerPair, 1e-9);
+  EXPECT_NEAR(pairs03 / pairs01, std::pow(1.3 / 1.1, 3), 1e-12);
+}
+
 TEST(RunGuards, RunTooLargeForMemoryIsRefusedUpFront) {
   // Enough spheres that the documented per-sphere and per-pair figures
   // exceed 80 % of this machine's memory (1.25 x that): refused before any
   // insertion. The count limit (5e7 spheres) caps what can be asked for.
   const double physical = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  const double perSphere = grist::kBytesPerSphere + grist::kPairsPerSphere * grist::kBytesPerPair;
+  const double perSphere = grist::kBytesPerSphere + grist::pairsPerSphere(0.1) * grist::kBytesPerPair;
   const double count = std::ceil(1.25 * 0.8 * physical / perSphere);
   if (count > 5.0e7) GTEST_SKIP() << "this machine's memory fits the largest run the count limit allows";
   const std::string yaml = fmt::format(R"(

@@ -138,7 +138,7 @@ DerivedNumbers Simulation::derive(const Scenario& s) {
         "particle-step",
         d.estimate.steps, d.estimate.steps * d.timestep, d.timestep, humanDuration(d.estimate.wallSeconds),
         kSecondsPerParticleStep));
-  d.estimatedMemory = d.expectedSpheres * (kBytesPerSphere + kPairsPerSphere * kBytesPerPair);
+  d.estimatedMemory = d.expectedSpheres * (kBytesPerSphere + pairsPerSphere(s.skinFraction) * kBytesPerPair);
   for (const auto& in : s.inserts) {
     const Material& m = s.materials[s.templates[in.particleTemplate].material];
     const ParticleTemplate& tpl = s.templates[in.particleTemplate];
