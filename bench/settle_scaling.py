@@ -34,23 +34,9 @@ import subprocess
 import sys
 import tempfile
 
-SCENARIO = """simulation: {{name: settle-scaling-{n}, seed: 1, gravity: [0, 0, -9.81], timestep: 1.9e-5}}
-materials:
-  bead: {{density: 1500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}}
-interactions:
-  - {{between: [bead, bead], restitution: 0.5, static_friction: 0.5}}
-contact_model: {{normal: hertz_mindlin, damping: tsuji}}
-particles:
-  sphere: {{material: bead, shape: sphere, diameter: 2.0e-3}}
-walls:
-  box: {{type: box, min: [{lo}, {lo}, 0], max: [{hi}, {hi}, 0.2], material: bead}}
-insert:
-  - {{particles: sphere, count: {n}, region: {{type: box, min: [{lo}, {lo}, 0], max: [{hi}, {hi}, 0.06]}}}}
-stages:
-  - {{name: settle, duration: {duration}}}
-"""
-
-SETTLED = """simulation: {{name: settled-scaling-{n}, seed: 1, gravity: [0, 0, -9.81], timestep: 1.9e-5}}
+# The settle benchmark's beads, walls and stage; the two kinds of bed differ
+# in the sphere diameter, the box and the insertion.
+BED = """simulation: {{name: {name}-{n}, seed: 1, gravity: [0, 0, -9.81], timestep: 1.9e-5}}
 materials:
   bead: {{density: 1500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}}
 interactions:
@@ -61,12 +47,11 @@ particles:
 walls:
   box: {{type: box, min: [{xlo}, {ylo}, 0], max: [{xhi}, {yhi}, 0.2], material: bead}}
 insert:
-  - particles: sphere
-    at:
-{at}
+{insert}
 stages:
   - {{name: settle, duration: {duration}}}
 """
+POURED = "  - {{particles: sphere, count: {n}, region: {{type: box, min: [{lo}, {lo}, 0], max: [{hi}, {hi}, 0.06]}}}}"
 TILE = 0.1  # m, the settle benchmark's box side
 DIAMETER = 2.0e-3  # m, the settle benchmark's beads
 
@@ -121,9 +106,10 @@ def settled_scenario(n, bed, duration):
         for j in range(b):
             ox, oy = (i - 0.5 * (a - 1)) * TILE, (j - 0.5 * (b - 1)) * TILE
             rows.extend(f"      - [{x + ox:.9g}, {y + oy:.9g}, {z:.9g}]" for x, y, z in bed)
-    return SETTLED.format(n=n, diameter=settled_diameter(bed), xlo=f"{-0.5 * a * TILE:.6g}", xhi=f"{0.5 * a * TILE:.6g}",
-                          ylo=f"{-0.5 * b * TILE:.6g}", yhi=f"{0.5 * b * TILE:.6g}",
-                          at="\n".join(rows), duration=duration), (a * TILE, b * TILE)
+    insert = "  - particles: sphere\n    at:\n" + "\n".join(rows)
+    return BED.format(name="settled-scaling", n=n, diameter=settled_diameter(bed), xlo=f"{-0.5 * a * TILE:.6g}",
+                      xhi=f"{0.5 * a * TILE:.6g}", ylo=f"{-0.5 * b * TILE:.6g}", yhi=f"{0.5 * b * TILE:.6g}",
+                      insert=insert, duration=duration), (a * TILE, b * TILE)
 
 
 def main():
@@ -146,7 +132,10 @@ def main():
             text, box = settled_scenario(n, bed, duration)
         else:
             half = 0.05 * math.sqrt(n / 20000.0)
-            text, box = SCENARIO.format(n=n, lo=f"{-half:.6g}", hi=f"{half:.6g}", duration=duration), (2 * half,) * 2
+            lo, hi = f"{-half:.6g}", f"{half:.6g}"
+            text = BED.format(name="settle-scaling", n=n, diameter=DIAMETER, xlo=lo, xhi=hi, ylo=lo, yhi=hi,
+                              insert=POURED.format(n=n, lo=lo, hi=hi), duration=duration)
+            box = (2 * half,) * 2
         with open(path, "w") as f:
             f.write(text)
         run = subprocess.run([a.bench, path, "--steps", str(a.steps), "--threads", str(a.threads), "--profile"],
