@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
   grist::ensurePassiveWaiting(argv);  // as grist run does; OMP_WAIT_POLICY=active measures spinning
   grist::returnLargeBlocksToTheSystem();
   if (argc < 2) {
-    fmt::print(stderr, "usage: {} SCENARIO [--steps N] [--threads T] [--profile] [--from CHECKPOINT] [--skip-apart 0|1]\n", argv[0]);
+    fmt::print(stderr,
+               "usage: {} SCENARIO [--steps N] [--threads T] [--profile] [--from CHECKPOINT] [--skip-apart 0|1]\n",
+               argv[0]);
     return 2;
   }
   long long steps = 20000;
@@ -54,7 +56,8 @@ int main(int argc, char** argv) {
     else if (hasValue && !std::strcmp(argv[k], "--steps")) steps = std::atoll(argv[++k]);
     else if (hasValue && !std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[++k]);
     else if (hasValue && !std::strcmp(argv[k], "--from")) from = argv[++k];
-    else if (hasValue && !std::strcmp(argv[k], "--skip-apart") && (!std::strcmp(argv[k + 1], "0") || !std::strcmp(argv[k + 1], "1")))
+    else if (hasValue && !std::strcmp(argv[k], "--skip-apart") &&
+             (!std::strcmp(argv[k + 1], "0") || !std::strcmp(argv[k + 1], "1")))
       skipApart = std::atoi(argv[++k]);
     else {
       fmt::print(stderr, "error: unknown or incomplete argument '{}'\n", argv[k]);

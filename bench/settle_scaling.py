@@ -27,6 +27,7 @@ elastic energy would throw them apart); the deepest overlaps at the bed's
 floor are about that, so the diameter is reduced by what brings the deepest
 to 0.95 % (a few tenths of a micrometre)."""
 import argparse
+import itertools
 import json
 import math
 import os
@@ -62,18 +63,15 @@ def settled_diameter(bed):
     r, allowed = 0.5 * DIAMETER, 0.0095 * 0.5 * DIAMETER
     wall = max(max(r - z, r - (x + 0.5 * TILE), r - (0.5 * TILE - x), r - (y + 0.5 * TILE), r - (0.5 * TILE - y))
                for x, y, z in bed)
-    pair = 0.0
     cells = {}
     for n, (x, y, z) in enumerate(bed):
         cells.setdefault((int(x // DIAMETER), int(y // DIAMETER), int(z // DIAMETER)), []).append(n)
-    for (i, j, k), members in cells.items():
-        for di in (-1, 0, 1):
-            for dj in (-1, 0, 1):
-                for dk in (-1, 0, 1):
-                    for m in cells.get((i + di, j + dj, k + dk), ()):
-                        for n in members:
-                            if m < n:
-                                pair = max(pair, DIAMETER - math.dist(bed[m], bed[n]))
+    offsets = list(itertools.product((-1, 0, 1), repeat=3))
+    pair = max((DIAMETER - math.dist(bed[m], bed[n])
+                for (i, j, k), members in cells.items()
+                for di, dj, dk in offsets
+                for m in cells.get((i + di, j + dj, k + dk), ())
+                for n in members if m < n), default=0.0)
     # a smaller diameter takes its whole reduction off a pair's overlap, half of it off a wall's
     return DIAMETER - max(0.0, pair - allowed, 2 * (wall - allowed))
 
@@ -99,7 +97,16 @@ def tiles_for(n, bed):
     return k // b, b
 
 
-def settled_scenario(n, bed, duration):
+def poured_scenario(n, duration):
+    """The settle bed poured at rest, its floor grown with n."""
+    half = 0.05 * math.sqrt(n / 20000.0)
+    lo, hi = f"{-half:.6g}", f"{half:.6g}"
+    return BED.format(name="settle-scaling", n=n, diameter=DIAMETER, xlo=lo, xhi=hi, ylo=lo, yhi=hi,
+                      insert=POURED.format(n=n, lo=lo, hi=hi), duration=duration), (2 * half, 2 * half)
+
+
+def settled_scenario(n, bed, diameter, duration):
+    """The settled bed in a x b tiles, its beads of the given diameter."""
     a, b = tiles_for(n, bed)
     rows = []
     for i in range(a):
@@ -107,7 +114,7 @@ def settled_scenario(n, bed, duration):
             ox, oy = (i - 0.5 * (a - 1)) * TILE, (j - 0.5 * (b - 1)) * TILE
             rows.extend(f"      - [{x + ox:.9g}, {y + oy:.9g}, {z:.9g}]" for x, y, z in bed)
     insert = "  - particles: sphere\n    at:\n" + "\n".join(rows)
-    return BED.format(name="settled-scaling", n=n, diameter=settled_diameter(bed), xlo=f"{-0.5 * a * TILE:.6g}",
+    return BED.format(name="settled-scaling", n=n, diameter=diameter, xlo=f"{-0.5 * a * TILE:.6g}",
                       xhi=f"{0.5 * a * TILE:.6g}", ylo=f"{-0.5 * b * TILE:.6g}", yhi=f"{0.5 * b * TILE:.6g}",
                       insert=insert, duration=duration), (a * TILE, b * TILE)
 
@@ -122,20 +129,14 @@ def main():
     ap.add_argument("--settled", default=None, help="particles.csv of a settled 20,000-sphere bed to tile")
     a = ap.parse_args()
     bed = read_bed(a.settled) if a.settled else None
+    diameter = settled_diameter(bed) if bed else DIAMETER
     out = a.out or tempfile.mkdtemp(prefix="grist-scaling-")
     os.makedirs(out, exist_ok=True)
     rows = []
     for n in [int(s) for s in a.sizes.split(",")]:
         duration = f"{(a.steps + 10) * 1.9e-5:.6g}"
         path = os.path.join(out, f"{'settled' if bed else 'settle'}_{n}.yaml")
-        if bed:
-            text, box = settled_scenario(n, bed, duration)
-        else:
-            half = 0.05 * math.sqrt(n / 20000.0)
-            lo, hi = f"{-half:.6g}", f"{half:.6g}"
-            text = BED.format(name="settle-scaling", n=n, diameter=DIAMETER, xlo=lo, xhi=hi, ylo=lo, yhi=hi,
-                              insert=POURED.format(n=n, lo=lo, hi=hi), duration=duration)
-            box = (2 * half,) * 2
+        text, box = settled_scenario(n, bed, diameter, duration) if bed else poured_scenario(n, duration)
         with open(path, "w") as f:
             f.write(text)
         run = subprocess.run([a.bench, path, "--steps", str(a.steps), "--threads", str(a.threads), "--profile"],

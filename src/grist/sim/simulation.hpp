@@ -143,13 +143,13 @@ struct DerivedNumbers {
 /// 2,000,000 spheres, falling (0.25 pairs a sphere, 534 bytes) and settled
 /// (3.64, 1,235 bytes): 483 + 207 a pair; a pair rounded up for the rolling
 /// spring and its copy at a rebuild (docs/performance.md, "Memory").
-inline constexpr double kBytesPerSphere = 480, kBytesPerPair = 250, kPairsPerSphere = 4;
+inline constexpr double kBytesPerSphere = 480, kBytesPerPair = 250, kPairsPerSphere = 4, kPairsSkin = 0.1;
 /// Candidate pairs per sphere with the Verlet skin a fraction s of the
 /// diameter: the neighbours within a centre distance d (1 + s) grow with
-/// its cube (the 5,000-grain hopper's skin 0.3 holds 6.0 a sphere; this
-/// gives 6.6).
+/// its cube from kPairsPerSphere at kPairsSkin (the 5,000-grain hopper's
+/// skin 0.3 holds 6.0 a sphere; this gives 6.6).
 inline double pairsPerSphere(double skinFraction) {
-  const double reach = (1.0 + skinFraction) / 1.1;
+  const double reach = (1.0 + skinFraction) / (1.0 + kPairsSkin);
   return kPairsPerSphere * reach * reach * reach;
 }
 
