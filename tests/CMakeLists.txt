@@ -157,6 +157,9 @@ add_test(NAME python_grist_plot_study
          COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_grist_plot_study.py)
 set_tests_properties(python_grist_plot_study PROPERTIES LABELS unit
                      ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+add_test(NAME python_hopper_sweep_figure
+         COMMAND ${GRIST_PLOT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_hopper_sweep_figure.py)
+set_tests_properties(python_hopper_sweep_figure PROPERTIES LABELS unit ENVIRONMENT "MPLBACKEND=Agg")
 add_test(NAME cli_calibrate_plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_plot.sh $<TARGET_FILE:grist>
                                          ${PROJECT_SOURCE_DIR}/examples/studies)
 set_tests_properties(cli_calibrate_plot PROPERTIES LABELS unit)

@@ -1,50 +1,91 @@
 """The wedge-hopper friction sweep of docs/experiments.md as one figure:
 discharge time and pile angle against the grain-grain friction, with and
-without rolling resistance, from the results.json of each run.
+without rolling resistance.
 
-    python3 scripts/figures/hopper_friction_sweep.py OUT.png [--grains N] MU,F,RUN_DIR...
+    python3 scripts/figures/hopper_friction_sweep.py OUT.png [--grains N] POINTS...
+    python3 scripts/figures/hopper_friction_sweep.py --record CSV MU F SEED RUN_DIR
 
-MU is the run's grain-grain friction and F its rolling friction; runs of
-the same point (seeds) are drawn as dots and joined through their mean.
---grains names the runs' grain count in the titles (default 1,200)."""
+POINTS are MU,F,RUN_DIR (a run's results.json; MU its grain-grain
+friction, F its rolling friction) or a CSV file of recorded runs. --record
+appends one run's numbers to such a CSV (written with its header when new),
+so a sweep that takes days of runs keeps its points after the run folders
+are gone. Runs of the same point (seeds) are drawn as dots and joined
+through their mean. --grains names the runs' grain count in the titles
+(default 1,200)."""
 
+import csv
 import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+COLUMNS = ["mu", "f", "seed", "discharge_time_s", "mass_flow_kg_s", "pile_angle_deg", "pile_angle_sd_deg",
+           "angle_from_height_deg", "angle_from_moments_deg", "pile_height_mm", "pile_diameter_mm", "source"]
 
 
-def point(arg):
-    mu, f, run_dir = arg.split(",", 2)
+def measured(run_dir):
+    """The sweep's numbers from a run's results.json (measurements named
+    `discharge` and `pile_angle`, as in examples/rice_wedge_hopper*.yaml)."""
     with open(os.path.join(run_dir, "results.json"), encoding="utf-8") as fh:
         m = json.load(fh)["measurements"]
-    pile = m["pile_angle"]
-    return (float(mu), float(f), m["discharge"]["discharge_time"], pile["value"], pile["angle_from_height"])
+    pile, out = m["pile_angle"], m["discharge"]
+    return {"discharge_time_s": out["discharge_time"], "mass_flow_kg_s": out["value"],
+            "pile_angle_deg": pile["value"], "pile_angle_sd_deg": pile["standard_deviation"],
+            "angle_from_height_deg": pile["angle_from_height"], "angle_from_moments_deg": pile["angle_from_moments"],
+            "pile_height_mm": 1e3 * pile["height"], "pile_diameter_mm": 1e3 * pile["base_diameter"]}
 
 
-def main(out, args):
+def record(path, mu, f, seed, run_dir):
+    row = {"mu": float(mu), "f": float(f), "seed": int(seed), **measured(run_dir),
+           "source": os.path.basename(os.path.normpath(run_dir))}
+    new = not os.path.exists(path) or os.path.getsize(path) == 0
+    with open(path, "a", encoding="utf-8", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS)
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def points_of(arg):
+    """(mu, f, discharge time, fitted pile angle, arctan(2h/D)) per run."""
+    if arg.endswith(".csv"):
+        with open(arg, encoding="utf-8", newline="") as fh:
+            rows = list(csv.DictReader(fh))
+        missing = [c for c in COLUMNS if rows and c not in rows[0]]
+        if missing:
+            sys.exit(f"{arg}: expected the columns {', '.join(COLUMNS)}; missing {', '.join(missing)}")
+        return [(float(r["mu"]), float(r["f"]), float(r["discharge_time_s"]), float(r["pile_angle_deg"]),
+                 float(r["angle_from_height_deg"])) for r in rows]
+    mu, f, run_dir = arg.split(",", 2)
+    m = measured(run_dir)
+    return [(float(mu), float(f), m["discharge_time_s"], m["pile_angle_deg"], m["angle_from_height_deg"])]
+
+
+def draw(out, args):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     grains = 1200
     if args and args[0] == "--grains":
         if len(args) < 2 or not args[1].isdigit():
             sys.exit("--grains: expected a whole number of grains")
         grains, args = int(args[1]), args[2:]
-    points = [point(a) for a in args]
+    points = [p for a in args for p in points_of(a)]
     fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 4))
     for f, colour in ((0.3, "tab:blue"), (0.0, "tab:orange")):
         rows = sorted(p for p in points if p[1] == f)
         mus = sorted({p[0] for p in rows})
         label = f"rolling resistance f = {f:g}" if f else "no rolling resistance"
+
+        def mean(k):
+            return [sum(p[k] for p in rows if p[0] == mu) / sum(1 for p in rows if p[0] == mu) for mu in mus]
+
         for ax, k in ((ax_t, 2), (ax_a, 3)):
             ax.plot([p[0] for p in rows], [p[k] for p in rows], "o", color=colour, alpha=0.5)
-            mean = [sum(p[k] for p in rows if p[0] == mu) / sum(1 for p in rows if p[0] == mu) for mu in mus]
-            ax.plot(mus, mean, "-", color=colour, label=label)
-        mean_h = [sum(p[4] for p in rows if p[0] == mu) / sum(1 for p in rows if p[0] == mu) for mu in mus]
+            ax.plot(mus, mean(k), "-", color=colour, label=label)
         # triangles: a point measured at one friction only still shows
-        ax_a.plot(mus, mean_h, "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
+        ax_a.plot(mus, mean(4), "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
     ax_t.set_xlabel("grain-grain friction coefficient")
     ax_t.set_ylabel("discharge time (s)")
     ax_t.set_title(f"rice-wedge-hopper, {grains:,} grains: discharge")
@@ -59,6 +100,9 @@ def main(out, args):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 3:
+    if len(sys.argv) == 7 and sys.argv[1] == "--record":
+        record(*sys.argv[2:])
+    elif len(sys.argv) >= 3 and sys.argv[1] != "--record":
+        draw(sys.argv[1], sys.argv[2:])
+    else:
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2:])
