@@ -28,10 +28,12 @@ def measured(run_dir):
     with open(os.path.join(run_dir, "results.json"), encoding="utf-8") as fh:
         m = json.load(fh)["measurements"]
     pile, out = m["pile_angle"], m["discharge"]
-    return {"discharge_time_s": out["discharge_time"], "mass_flow_kg_s": out["value"],
-            "pile_angle_deg": pile["value"], "pile_angle_sd_deg": pile["standard_deviation"],
-            "angle_from_height_deg": pile["angle_from_height"], "angle_from_moments_deg": pile["angle_from_moments"],
-            "pile_height_mm": 1e3 * pile["height"], "pile_diameter_mm": 1e3 * pile["base_diameter"]}
+    # rounded to a tenth of what the docs quote (ms, 0.1 g/s, 0.01 deg, 0.01 mm)
+    return {"discharge_time_s": round(out["discharge_time"], 4), "mass_flow_kg_s": round(out["value"], 5),
+            "pile_angle_deg": round(pile["value"], 2), "pile_angle_sd_deg": round(pile["std"], 2),
+            "angle_from_height_deg": round(pile["angle_from_height"], 2),
+            "angle_from_moments_deg": round(pile["angle_from_moments"], 2),
+            "pile_height_mm": round(1e3 * pile["height"], 2), "pile_diameter_mm": round(1e3 * pile["base_diameter"], 2)}
 
 
 def record(path, mu, f, seed, run_dir):
@@ -72,7 +74,7 @@ def draw(out, args):
             sys.exit("--grains: expected a whole number of grains")
         grains, args = int(args[1]), args[2:]
     points = [p for a in args for p in points_of(a)]
-    fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 4))
+    fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 5))
     for f, colour in ((0.3, "tab:blue"), (0.0, "tab:orange")):
         rows = sorted(p for p in points if p[1] == f)
         mus = sorted({p[0] for p in rows})
@@ -94,7 +96,7 @@ def draw(out, args):
     ax_a.set_title(f"rice-wedge-hopper, {grains:,} grains: pile")
     for ax in (ax_t, ax_a):
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)  # below: no point hidden
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

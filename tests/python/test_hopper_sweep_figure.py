@@ -24,7 +24,7 @@ def fake_run(root, name, time, rate, angle):
     os.makedirs(d)
     results = {"measurements": {
         "discharge": {"value": rate, "discharge_time": time},
-        "pile_angle": {"value": angle, "standard_deviation": 2.5, "angle_from_height": angle - 10,
+        "pile_angle": {"value": angle, "std": 2.5, "angle_from_height": angle - 10,
                        "angle_from_moments": angle - 5, "height": 0.0311, "base_diameter": 0.129}}}
     with open(os.path.join(d, "results.json"), "w", encoding="utf-8") as fh:
         json.dump(results, fh)
