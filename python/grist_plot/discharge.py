@@ -41,13 +41,16 @@ def plot(outdir, plots_dir, scenario, name, entry):
     win = entry.get("window")
     if isinstance(win, list) and len(win) == 2 and all(isinstance(w, (int, float)) for w in win):
         fr = entry.get("fractions") or [None, None]
-        label = "steady-flow window" + (f" ({fr[0]:g}-{fr[1]:g} of the mass)" if None not in fr else "")
+        label = "steady-flow window" + (f" ({fr[0]:g}-{fr[1]:g} of the mass discharged)" if None not in fr else "")
         for ax in (ax_m, ax_q):
             ax.axvspan(win[0], win[1], color="0.85", zorder=0, label=label)
     start = number(entry, "stage_start")
     dt = number(entry, "discharge_time")
     if start is not None and dt is not None:
         ax_m.axvline(start + dt, color="C3", ls="--", lw=1, label=f"discharge time {dt:.3g} s")
+    elif entry.get("discharge_time_reason"):  # a hopper that jammed: say so where the time would be
+        ax_m.text(0.02, 0.95, f"no discharge time: {entry['discharge_time_reason']}", transform=ax_m.transAxes,
+                  va="top", fontsize=8, color="C3")
     q = number(entry, "value")
     if q is not None:
         ax_q.axhline(q, color="C3", lw=1.5, ls="--", label=f"steady rate {q:.4g} kg/s")

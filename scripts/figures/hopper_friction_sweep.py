@@ -28,12 +28,20 @@ def measured(run_dir):
     with open(os.path.join(run_dir, "results.json"), encoding="utf-8") as fh:
         m = json.load(fh)["measurements"]
     pile, out = m["pile_angle"], m["discharge"]
-    # rounded to a tenth of what the docs quote (ms, 0.1 g/s, 0.01 deg, 0.01 mm)
-    return {"discharge_time_s": round(out["discharge_time"], 4), "mass_flow_kg_s": round(out["value"], 5),
-            "pile_angle_deg": round(pile["value"], 2), "pile_angle_sd_deg": round(pile["std"], 2),
-            "angle_from_height_deg": round(pile["angle_from_height"], 2),
-            "angle_from_moments_deg": round(pile["angle_from_moments"], 2),
-            "pile_height_mm": round(1e3 * pile["height"], 2), "pile_diameter_mm": round(1e3 * pile["base_diameter"], 2)}
+    # Rounded to a tenth of what the docs quote (ms, 0.1 g/s, 0.01 deg,
+    # 0.01 mm). A value the run could not measure (a hopper that jammed has
+    # no discharge time, its grains no pile) stays None: an empty cell.
+    def r(v, digits, scale=1.0):
+        return None if v is None else round(scale * v, digits)
+
+    if pile.get("value") is None:  # no flank fitted: its height and width are of whatever stands, not a pile
+        pile = {}
+
+    return {"discharge_time_s": r(out.get("discharge_time"), 4), "mass_flow_kg_s": r(out.get("value"), 5),
+            "pile_angle_deg": r(pile.get("value"), 2), "pile_angle_sd_deg": r(pile.get("std"), 2),
+            "angle_from_height_deg": r(pile.get("angle_from_height"), 2),
+            "angle_from_moments_deg": r(pile.get("angle_from_moments"), 2),
+            "pile_height_mm": r(pile.get("height"), 2, 1e3), "pile_diameter_mm": r(pile.get("base_diameter"), 2, 1e3)}
 
 
 def record(path, mu, f, seed, run_dir):
@@ -55,8 +63,11 @@ def points_of(arg):
         missing = [c for c in COLUMNS if rows and c not in rows[0]]
         if missing:
             sys.exit(f"{arg}: expected the columns {', '.join(COLUMNS)}; missing {', '.join(missing)}")
-        return [(float(r["mu"]), float(r["f"]), float(r["discharge_time_s"]), float(r["pile_angle_deg"]),
-                 float(r["angle_from_height_deg"])) for r in rows]
+        def num(v):
+            return float(v) if v not in ("", None) else None
+
+        return [(float(r["mu"]), float(r["f"]), num(r["discharge_time_s"]), num(r["pile_angle_deg"]),
+                 num(r["angle_from_height_deg"])) for r in rows]
     mu, f, run_dir = arg.split(",", 2)
     m = measured(run_dir)
     return [(float(mu), float(f), m["discharge_time_s"], m["pile_angle_deg"], m["angle_from_height_deg"])]
@@ -74,20 +85,29 @@ def draw(out, args):
             sys.exit("--grains: expected a whole number of grains")
         grains, args = int(args[1]), args[2:]
     points = [p for a in args for p in points_of(a)]
-    fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 5))
+    fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 6))
     for f, colour in ((0.3, "tab:blue"), (0.0, "tab:orange")):
         rows = sorted(p for p in points if p[1] == f)
         mus = sorted({p[0] for p in rows})
         label = f"rolling resistance f = {f:g}" if f else "no rolling resistance"
 
         def mean(k):
-            return [sum(p[k] for p in rows if p[0] == mu) / sum(1 for p in rows if p[0] == mu) for mu in mus]
+            """(mu, mean) over the runs that measured value k; a jammed run has none."""
+            out = []
+            for mu in mus:
+                vals = [p[k] for p in rows if p[0] == mu and p[k] is not None]
+                if vals:
+                    out.append((mu, sum(vals) / len(vals)))
+            return [m for m, _ in out], [v for _, v in out]
 
         for ax, k in ((ax_t, 2), (ax_a, 3)):
-            ax.plot([p[0] for p in rows], [p[k] for p in rows], "o", color=colour, alpha=0.5)
-            ax.plot(mus, mean(k), "-", color=colour, label=label)
+            got = [p for p in rows if p[k] is not None]
+            ax.plot([p[0] for p in got], [p[k] for p in got], "o", color=colour, alpha=0.5)
+            ax.plot(*mean(k), "-", color=colour, label=label)
         # triangles: a point measured at one friction only still shows
-        ax_a.plot(mus, mean(4), "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
+        ax_a.plot(*mean(4), "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
+        for mu in sorted({p[0] for p in rows if p[2] is None}):  # runs that never emptied
+            ax_t.axvline(mu, color=colour, ls=":", lw=1.2, label=f"hopper jammed (no discharge time), f = {f:g}")
     ax_t.set_xlabel("grain-grain friction coefficient")
     ax_t.set_ylabel("discharge time (s)")
     ax_t.set_title(f"rice-wedge-hopper, {grains:,} grains: discharge")
@@ -96,7 +116,8 @@ def draw(out, args):
     ax_a.set_title(f"rice-wedge-hopper, {grains:,} grains: pile")
     for ax in (ax_t, ax_a):
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)  # below: no point hidden
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.14))  # below: no point hidden
+        ax.set_xlim(0.0, 1.1)  # the paper's range, 0.1-1.0, on both panels
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

@@ -174,6 +174,27 @@ class TestFolder(unittest.TestCase, PngChecks):
             self.assertPng(os.path.join(d, "plots", "heap.png"))
             self.assertFalse(os.path.exists(os.path.join(d, "plots", "hopper.png")))
 
+    def test_heap_without_a_fit_is_drawn_with_its_reason(self):
+        # A measurement that found no flank writes null and its reason; its
+        # half-planes carry no line (ok false). The figure still shows the
+        # profile, and its title the reason (a hopper that jammed, the
+        # grains still standing in it, 2026-12-18).
+        with tempfile.TemporaryDirectory() as d:
+            e = heap_entry(d)
+            e["value"], e["std"] = None, None
+            e["reason"] = "only 0 of 8 half-planes have 3 or more surface points in the fit band"
+            e["half_planes"] = [{"azimuth": h["azimuth"], "ok": False, "points": 2} for h in e["half_planes"]]
+            write_json(os.path.join(d, "results.json"), {"name": "x", "measurements": {"heap": e}})
+            rc, out, err = run_main(d)
+            self.assertEqual(rc, 0, err)
+            self.assertPng(os.path.join(d, "plots", "heap.png"))
+            # an ok half-plane without its line is still an error
+            e["half_planes"][0] = {"azimuth": 0.0, "ok": True, "angle": 31.0}
+            write_json(os.path.join(d, "results.json"), {"name": "x", "measurements": {"heap": e}})
+            rc, _, err = run_main(d)
+            self.assertEqual(rc, 2)
+            self.assertIn("half_planes[0]: expected slope", err)
+
     def test_garbled_results_exit_2_naming_the_file(self):
         with tempfile.TemporaryDirectory() as d:
             with open(os.path.join(d, "results.json"), "w") as f:

@@ -24,8 +24,10 @@ def fake_run(root, name, time, rate, angle):
     os.makedirs(d)
     results = {"measurements": {
         "discharge": {"value": rate, "discharge_time": time},
-        "pile_angle": {"value": angle, "std": 2.5, "angle_from_height": angle - 10,
-                       "angle_from_moments": angle - 5, "height": 0.0311, "base_diameter": 0.129}}}
+        "pile_angle": {"value": angle, "std": None if angle is None else 2.5,
+                       "angle_from_height": None if angle is None else angle - 10,
+                       "angle_from_moments": None if angle is None else angle - 5,
+                       "height": 0.0311, "base_diameter": 0.129}}}
     with open(os.path.join(d, "results.json"), "w", encoding="utf-8") as fh:
         json.dump(results, fh)
     return d
@@ -50,6 +52,15 @@ class Sweep(unittest.TestCase):
             png = os.path.join(tmp, "sweep.png")
             c = fake_run(tmp, "c", 1.4, 0.07, 25.0)
             sweep.draw(png, ["--grains", "5000", table, f"0.425,0,{c}"])
+            # a hopper that jammed: no discharge time and no pile, empty cells, still drawn
+            jam = fake_run(tmp, "jam", None, 0.05, None)
+            sweep.record(table, "1.0", "0.3", "4", jam)
+            with open(table, encoding="utf-8", newline="") as fh:
+                last = list(csv.DictReader(fh))[-1]
+            self.assertEqual((last["discharge_time_s"], last["pile_angle_deg"], last["pile_height_mm"]), ("", "", ""))
+            self.assertEqual(last["mass_flow_kg_s"], "0.05")
+            self.assertEqual(sweep.points_of(table)[-1][:4], (1.0, 0.3, None, None))
+            sweep.draw(png, ["--grains", "5000", table])
             with open(png, "rb") as fh:
                 self.assertEqual(fh.read(8), b"\x89PNG\r\n\x1a\n")
 
