@@ -36,6 +36,7 @@ def plot(outdir, plots_dir, scenario, name, entry):
             ax.plot(r, z, "-", color=c, lw=0.8, alpha=0.6)
             ax.plot(r[fitted], z[fitted], "o", color=c, ms=3)
             ax.plot(r[~fitted], z[~fitted], "o", color=c, ms=3, mfc="none", alpha=0.6)
+    fitted_lines = 0
     for k, hp in enumerate(halves):
         if hp.get("ok") is False:
             continue  # too few surface points in the band: no line was fitted, the profile still shows
@@ -44,12 +45,12 @@ def plot(outdir, plots_dir, scenario, name, entry):
         except (KeyError, TypeError, ValueError):
             raise PlotError(f"{outdir}/results.json: measurements.{name}.half_planes[{k}]: expected slope, "
                             f"intercept, r_min and r_max") from None
-        label = "fitted flank" if not ax.get_legend_handles_labels()[0] else None
-        ax.plot([r0, r1], [z0, z1], "-", color=FIT_COLOUR, lw=2, label=label)
+        ax.plot([r0, r1], [z0, z1], "-", color=FIT_COLOUR, lw=2, label=None if fitted_lines else "fitted flank")
+        fitted_lines += 1
     ax.set_xlabel("r, distance from the heap axis (m)")
     ax.set_ylabel("z, height of the surface (m)")
     ax.set_title("silhouette per half-plane (filled: inside the fit band)", fontsize=9)
-    if ax.get_legend_handles_labels()[0]:
+    if fitted_lines:
         ax.legend(loc="upper right", fontsize=8)
 
     az = np.array([number(h, "azimuth") or 0.0 for h in halves])

@@ -55,22 +55,37 @@ def record(path, mu, f, seed, run_dir):
         w.writerow(row)
 
 
+def number(v):
+    """A CSV cell (or a results.json value) as a float; empty or None is None."""
+    return None if v in ("", None) else float(v)
+
+
 def points_of(arg):
-    """(mu, f, discharge time, fitted pile angle, arctan(2h/D)) per run."""
+    """(mu, f, discharge time, fitted pile angle, arctan(2h/D)) per run, from
+    a recorded CSV or from MU,F,RUN_DIR: both give rows of COLUMNS."""
     if arg.endswith(".csv"):
         with open(arg, encoding="utf-8", newline="") as fh:
             rows = list(csv.DictReader(fh))
         missing = [c for c in COLUMNS if rows and c not in rows[0]]
         if missing:
             sys.exit(f"{arg}: expected the columns {', '.join(COLUMNS)}; missing {', '.join(missing)}")
-        def num(v):
-            return float(v) if v not in ("", None) else None
+    else:
+        mu, f, run_dir = arg.split(",", 2)
+        rows = [{"mu": mu, "f": f, **measured(run_dir)}]
+    keys = ("mu", "f", "discharge_time_s", "pile_angle_deg", "angle_from_height_deg")
+    return [tuple(number(r[k]) for k in keys) for r in rows]
 
-        return [(float(r["mu"]), float(r["f"]), num(r["discharge_time_s"]), num(r["pile_angle_deg"]),
-                 num(r["angle_from_height_deg"])) for r in rows]
-    mu, f, run_dir = arg.split(",", 2)
-    m = measured(run_dir)
-    return [(float(mu), float(f), m["discharge_time_s"], m["pile_angle_deg"], m["angle_from_height_deg"])]
+
+def means(rows, k):
+    """The mean of value k over the runs of each mu that measured it (a
+    jammed run has no discharge time): (mus, means)."""
+    mus, out = [], []
+    for mu in sorted({p[0] for p in rows}):
+        vals = [p[k] for p in rows if p[0] == mu and p[k] is not None]
+        if vals:
+            mus.append(mu)
+            out.append(sum(vals) / len(vals))
+    return mus, out
 
 
 def draw(out, args):
@@ -87,25 +102,14 @@ def draw(out, args):
     points = [p for a in args for p in points_of(a)]
     fig, (ax_t, ax_a) = plt.subplots(1, 2, figsize=(10, 6))
     for f, colour in ((0.3, "tab:blue"), (0.0, "tab:orange")):
-        rows = sorted(p for p in points if p[1] == f)
-        mus = sorted({p[0] for p in rows})
+        rows = [p for p in points if p[1] == f]
         label = f"rolling resistance f = {f:g}" if f else "no rolling resistance"
-
-        def mean(k):
-            """(mu, mean) over the runs that measured value k; a jammed run has none."""
-            out = []
-            for mu in mus:
-                vals = [p[k] for p in rows if p[0] == mu and p[k] is not None]
-                if vals:
-                    out.append((mu, sum(vals) / len(vals)))
-            return [m for m, _ in out], [v for _, v in out]
-
         for ax, k in ((ax_t, 2), (ax_a, 3)):
             got = [p for p in rows if p[k] is not None]
             ax.plot([p[0] for p in got], [p[k] for p in got], "o", color=colour, alpha=0.5)
-            ax.plot(*mean(k), "-", color=colour, label=label)
+            ax.plot(*means(rows, k), "-", color=colour, label=label)
         # triangles: a point measured at one friction only still shows
-        ax_a.plot(*mean(4), "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
+        ax_a.plot(*means(rows, 4), "--^", color=colour, markersize=4, label=f"arctan(2h/D), {label}")
         for mu in sorted({p[0] for p in rows if p[2] is None}):  # runs that never emptied
             ax_t.axvline(mu, color=colour, ls=":", lw=1.2, label=f"hopper jammed (no discharge time), f = {f:g}")
     ax_t.set_xlabel("grain-grain friction coefficient")
