@@ -102,6 +102,17 @@ TEST(MeasureErrors, WindowAfterThePlannedEnd) {
               {"planned end (0.02 s)", "a start at 0.03 s"});
 }
 
+TEST(MeasureErrors, WindowEndingAfterThePlannedEnd) {
+  // Starts inside the run, ends after it: the mean would cover less than the window says.
+  expectError("window: [0.005, 0.015]", "window: [0.005, 0.03]", "measure[4].window",
+              {"ends by the run's planned end (0.02 s)", "an end at 0.03 s"});
+}
+
+TEST(MeasureErrors, IntervalLongerThanTheRunNamesItsKey) {
+  expectError("name: heap, at: settle,", "name: heap, at: settle, interval: 0.5,", "measure[3].interval",
+              {"no longer than the run (0.02 s)", "interval 0.5 s"});
+}
+
 TEST(MeasureErrors, FractionsOutOfOrder) {
   expectError("fractions: [0.2, 0.8]", "fractions: [0.8, 0.2]", "measure[0].fractions",
               {"0 <= lower < upper <= 1", "a list of 2"});

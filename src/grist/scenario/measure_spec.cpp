@@ -54,6 +54,7 @@ MeasureSpec parseMeasure(const YamlReader& r) {
     if (m.at == "end") m.at.clear();
   }
   m.interval = r.positive("interval", 0.0);
+  m.whereInterval = r.has("interval") ? r.locationOf("interval") : m.where;
   if (auto ref = r.optionalChild("reference")) {
     ref->requireMap("a reference {value, uncertainty}");
     m.reference = MeasureSpec::Reference{ref->number("value"), ref->nonNegative("uncertainty", 0.0)};
@@ -250,8 +251,14 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
   if (m.windowStart >= 0 && end > 0 && m.windowStart >= end)
     throw Error(m.whereWindow, fmt::format("a window that starts before the run's planned end ({} s)", end),
                 fmt::format("a start at {} s", m.windowStart));
+  // The planned end is the longest the run can last (a stage with `until`
+  // counts its max_time), so a window ending later would average over less
+  // than it says. A part of a step of slack for the sum of the stages.
+  if (m.windowEnd >= 0 && end > 0 && m.windowEnd > end * (1 + 1e-9))
+    throw Error(m.whereWindow, fmt::format("a window that ends by the run's planned end ({} s)", end),
+                fmt::format("an end at {} s", m.windowEnd), "the window would reach past the last step");
   if (m.interval > 0 && end > 0 && m.interval > end)
-    throw Error(m.where, fmt::format("an interval no longer than the run ({} s)", end),
+    throw Error(m.whereInterval, fmt::format("an interval no longer than the run ({} s)", end),
                 fmt::format("interval {} s", m.interval));
 }
 

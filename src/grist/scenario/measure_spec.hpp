@@ -77,7 +77,7 @@ struct MeasureSpec {
   SourceLocation whereWalls;
 
   SourceLocation where;          ///< the entry
-  SourceLocation whereAt, whereWall, whereWindow, whereStage, whereParticles;
+  SourceLocation whereAt, whereWall, whereWindow, whereStage, whereParticles, whereInterval;
 };
 
 /// One `measure:` entry, checked for itself (keys, ranges, fractions in order).
