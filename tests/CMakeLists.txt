@@ -82,6 +82,7 @@ add_test(NAME example_list_complete
 set_tests_properties(example_list_complete PROPERTIES LABELS unit)
 grist_test(test_bulk_measures unit unit/test_bulk_measures.cpp)
 grist_test(test_contact_kernel unit unit/test_contact_kernel.cpp)
+grist_test(test_hertz_lanes unit unit/test_hertz_lanes.cpp)
 grist_test(test_rigid_bodies verification verification/test_rigid_bodies.cpp)
 grist_test(test_motion unit unit/test_motion.cpp)
 grist_test(test_mesh_contact unit unit/test_mesh_contact.cpp)

@@ -16,6 +16,7 @@
 #include "grist/core/parallel.hpp"
 #include "grist/integrate/velocity_verlet.hpp"
 #include "grist/sim/force_loops.hpp"
+#include "grist/sim/hertz_mindlin_lanes.hpp"
 #include "grist/sim/simulation.hpp"
 
 namespace grist {
@@ -52,6 +53,15 @@ struct ForceLoops {
     ForceTorque* __restrict onSecond = L.onSecond.data();
     std::uint8_t* __restrict mayHold = L.mayHold.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
+    // Hertz-Mindlin without adhesion, without rolling resistance or with the
+    // constant-torque spring: eight contacts at a time where the build has
+    // AVX-512 (hertz_mindlin_lanes.hpp). The rolling springs must be kept
+    // (they are in any run that has the model).
+    constexpr bool kRollingLanes = std::is_same_v<R, ConstantTorqueRolling>;
+    constexpr bool kLanes = GRIST_HERTZ_LANES && std::is_same_v<N, HertzMindlinNormal> &&
+                            std::is_same_v<T, MindlinTangential> &&
+                            (std::is_same_v<R, NoRolling> || kRollingLanes) && std::is_same_v<A, NoAdhesion>;
+    [[maybe_unused]] const bool lanes = kLanes && (!kRollingLanes || extra);
 
     // In groups of kGroup particles, three passes. (1) Each candidate pair
     // is sorted, without a branch, into in range or apart. (2) The contact
@@ -82,11 +92,13 @@ struct ForceLoops {
       // This thread's work arrays, grown to the largest group and kept.
       static thread_local std::vector<std::uint32_t> nearPair, nearFirst, apartPair;
       static thread_local std::vector<ForceTorque> firstOf;
+      static thread_local std::vector<double> firstLanes;  // the lane loop's onFirst, six component arrays
       const std::size_t candidates = start[g1] - start[g0];
       if (nearPair.size() < candidates) {
         nearPair.resize(candidates);
         nearFirst.resize(candidates);
         apartPair.resize(candidates);
+        if constexpr (kLanes) firstLanes.resize(6 * candidates);
         firstOf.resize(candidates);
       }
       std::uint32_t nearStart[kGroup + 1];  // each particle's first contact in nearPair
@@ -119,10 +131,36 @@ struct ForceLoops {
       for (std::uint32_t k = 0; k < nApart; ++k) {
         const std::uint32_t p = apartP[k];
         onSecond[slot[p]] = ForceTorque{};
-        if (!hist[p].empty()) hist[p] = PairHistory{};
-        if (extra && !histExtra[p].empty()) histExtra[p] = PairHistoryExtra{};
+        // Stored without a look: a test of the history first waits on its
+        // cache line, a store does not (the apart pairs lie scattered).
+        hist[p] = PairHistory{};
+        if (extra) histExtra[p] = PairHistoryExtra{};
         if constexpr (Skip) mayHold[p] = 0;
       }
+#if GRIST_HERTZ_LANES
+      if constexpr (kLanes) {
+        if (lanes) {
+          if constexpr (Skip)
+            for (std::uint32_t k = 0; k < nNear; ++k) mayHold[nearP[k]] = 1;
+          const std::size_t c = nearPair.size();
+          double* const fl = firstLanes.data();
+          const LaneSums sums{fl, fl + c, fl + 2 * c, fl + 3 * c, fl + 4 * c, fl + 5 * c};
+          hertzMindlinLanes<kRollingLanes>(
+              {pos, vel, omg, rad, mass, material, partner, slot, hist, histExtra, onSecond, contactsOf, pairs, nm, dt},
+              nearP, nearI, nNear, sums);
+          for (long long i = g0; i < g1; ++i) {
+            Vec3 fi, ti;  // what i's own pairs put on it, in pair order
+            const std::size_t k1 = nearStart[static_cast<std::size_t>(i - g0) + 1];
+            for (std::size_t k = nearStart[static_cast<std::size_t>(i - g0)]; k < k1; ++k) {
+              fi += Vec3{sums.fx[k], sums.fy[k], sums.fz[k]};
+              ti += Vec3{sums.tx[k], sums.ty[k], sums.tz[k]};
+            }
+            firstSum[i] = {fi, ti};
+          }
+          return;
+        }
+      }
+#endif
       for (std::uint32_t k = 0; k < nNear; ++k) {
         const std::uint32_t p = nearP[k], i = nearI[k];
         if constexpr (Skip) {
