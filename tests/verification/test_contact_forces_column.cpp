@@ -7,7 +7,8 @@
 // normal along gravity (the first orientation bin). The spheres start
 // touching at zero overlap and settle under gravity; with e = 0.3 the column's
 // oscillation is gone long before the end (its contact time is 1e-4 s), so
-// the forces are static to round-off: 1e-6 of m g.
+// the forces are static to round-off (1e-15 of m g measured; the test
+// allows 1e-9).
 //
 // The same measurement with `interval` writes its time series
 // (measurements/<name>.csv, a snapshot type evaluated every interval): one
@@ -20,6 +21,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -84,7 +86,11 @@ measure:
   ASSERT_TRUE(r.at("value").is_number()) << r.dump();
 
   const double mg = kDensity * 4.0 / 3.0 * kPi * kR * kR * kR * kG;
-  const double tol = 1e-6 * mg;
+  const double tol = 1e-9 * mg;
+  std::printf("mean %.9g N (statics %.9g, %+.2e of m g), std %+.2e, max %+.2e of m g\n", r.at("value").get<double>(),
+              (kSpheres + 1) * mg / 2, (r.at("value").get<double>() - (kSpheres + 1) * mg / 2) / mg,
+              (r.at("std").get<double>() - mg * std::sqrt((kSpheres * kSpheres - 1) / 12.0)) / mg,
+              (r.at("max").get<double>() - kSpheres * mg) / mg);
   EXPECT_EQ(r.at("count").get<int>(), kSpheres);
   EXPECT_NEAR(r.at("value").get<double>(), (kSpheres + 1) * mg / 2, tol);
   EXPECT_NEAR(r.at("std").get<double>(), mg * std::sqrt((kSpheres * kSpheres - 1) / 12.0), tol);
