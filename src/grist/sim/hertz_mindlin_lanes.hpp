@@ -78,6 +78,16 @@ GRIST_ALWAYS_INLINE V gatherAt(const void* base, I bytes, std::size_t off, M m) 
   return _mm512_mask_i64gather_pd(_mm512_setzero_pd(), m, bytes, static_cast<const char*>(base) + off, 1);
 }
 GRIST_ALWAYS_INLINE I widen(__m256i u32) { return _mm512_cvtepu32_epi64(u32); }
+/// a . b, lane by lane, in the scalar dot's order (x x + (y y + z z)).
+GRIST_ALWAYS_INLINE V dot3(V ax, V ay, V az, V bx, V by, V bz) {
+  return _mm512_fmadd_pd(ax, bx, _mm512_fmadd_pd(ay, by, _mm512_mul_pd(az, bz)));
+}
+/// A Vec3-like triple written at base + 4 idx (a 32-byte history record).
+GRIST_ALWAYS_INLINE void scatter3(double* base, M m, I idx4, V x, V y, V z) {
+  _mm512_mask_i64scatter_pd(base, m, idx4, x, 8);
+  _mm512_mask_i64scatter_pd(base + 1, m, idx4, y, 8);
+  _mm512_mask_i64scatter_pd(base + 2, m, idx4, z, 8);
+}
 GRIST_ALWAYS_INLINE I gatherU32(const std::uint32_t* base, I idx, M m) {
   return widen(_mm512_mask_i64gather_epi32(_mm256_setzero_si256(), m, idx, base, 4));
 }
@@ -149,7 +159,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
     const V ri = gather1(rad, i, m), rj = gather1(rad, j, m);
     const V mi = gather1(mass, i, m), mj = gather1(mass, j, m);
     const V rs = _mm512_add_pd(ri, rj);
-    const V dist2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
+    const V dist2 = dot3(dx, dy, dz, dx, dy, dz);
     const V dist = _mm512_sqrt_pd(dist2);
     // 1/dist, R* and m* from one division, as the scalar loop does.
     const V msum = _mm512_add_pd(mi, mj);
@@ -177,7 +187,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
                                _mm512_fmsub_pd(az, nx, _mm512_mul_pd(ax, nz)));
     const V vz = _mm512_sub_pd(_mm512_sub_pd(gather3(vel, i3, 2, m), gather3(vel, j3, 2, m)),
                                _mm512_fmsub_pd(ax, ny, _mm512_mul_pd(ay, nx)));
-    const V vn = _mm512_fmadd_pd(vx, nx, _mm512_fmadd_pd(vy, ny, _mm512_mul_pd(vz, nz)));
+    const V vn = dot3(vx, vy, vz, nx, ny, nz);
     const V vtx = _mm512_fnmadd_pd(nx, vn, vx), vty = _mm512_fnmadd_pd(ny, vn, vy), vtz = _mm512_fnmadd_pd(nz, vn, vz);
     const V rStar = _mm512_mul_pd(_mm512_mul_pd(ri, rj), _mm512_mul_pd(q, msum));
     const V mStar = _mm512_mul_pd(_mm512_mul_pd(mi, mj), _mm512_mul_pd(q, rs));
@@ -222,10 +232,10 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
     const I p8 = _mm512_slli_epi64(p, 3);
     const __m256i slidingWas = _mm512_mask_i64gather_epi32(_mm256_setzero_si256(), m, p8, histU + 6, 4);
     {  // projectKeepLength: the spring rotated into the tangent plane, its length kept
-      const V before = _mm512_fmadd_pd(sx, sx, _mm512_fmadd_pd(sy, sy, _mm512_mul_pd(sz, sz)));
-      const V sn = _mm512_fmadd_pd(sx, nx, _mm512_fmadd_pd(sy, ny, _mm512_mul_pd(sz, nz)));
+      const V before = dot3(sx, sy, sz, sx, sy, sz);
+      const V sn = dot3(sx, sy, sz, nx, ny, nz);
       const V px = _mm512_fnmadd_pd(nx, sn, sx), py = _mm512_fnmadd_pd(ny, sn, sy), pz = _mm512_fnmadd_pd(nz, sn, sz);
-      const V after = _mm512_fmadd_pd(px, px, _mm512_fmadd_pd(py, py, _mm512_mul_pd(pz, pz)));
+      const V after = dot3(px, py, pz, px, py, pz);
       const M held = _mm512_cmp_pd_mask(before, zero, _CMP_NEQ_OQ);
       const M rotates = _mm512_mask_cmp_pd_mask(held, after, zero, _CMP_NEQ_OQ);
       const V scale = _mm512_sqrt_pd(_mm512_div_pd(before, _mm512_mask_blend_pd(rotates, one, after)));
@@ -242,7 +252,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
     V ftz = _mm512_sub_pd(_mm512_sub_pd(zero, _mm512_mul_pd(sz, kt)), _mm512_mul_pd(vtz, gammaT));
     const M wasSliding = _mm256_test_epi32_mask(slidingWas, slidingWas);
     const V mu = _mm512_mask_blend_pd(wasSliding, muS, muD);
-    const V ft2 = _mm512_fmadd_pd(ftx, ftx, _mm512_fmadd_pd(fty, fty, _mm512_mul_pd(ftz, ftz)));
+    const V ft2 = dot3(ftx, fty, ftz, ftx, fty, ftz);
     const V cap = _mm512_mul_pd(mu, load);
     const M slides = _mm512_mask_cmp_pd_mask(m, ft2, _mm512_mul_pd(cap, cap), _CMP_GT_OQ);
     if (slides) {
@@ -258,9 +268,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
       sy = _mm512_mask_mul_pd(sy, slides, fty, back);
       sz = _mm512_mask_mul_pd(sz, slides, ftz, back);
     }
-    _mm512_mask_i64scatter_pd(histD, m, p4, sx, 8);
-    _mm512_mask_i64scatter_pd(histD + 1, m, p4, sy, 8);
-    _mm512_mask_i64scatter_pd(histD + 2, m, p4, sz, 8);
+    scatter3(histD, m, p4, sx, sy, sz);
     _mm512_mask_i64scatter_epi32(histU + 6, m, p8,
                                  _mm256_maskz_mov_epi32(slides, _mm256_set1_epi32(1)), 4);
 
@@ -270,17 +278,17 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
     V rtx = zero, rty = zero, rtz = zero;
     if constexpr (Rolling) {
       const V wrx = _mm512_sub_pd(wix, wjx), wry = _mm512_sub_pd(wiy, wjy), wrz = _mm512_sub_pd(wiz, wjz);
-      const V wn = _mm512_fmadd_pd(wrx, nx, _mm512_fmadd_pd(wry, ny, _mm512_mul_pd(wrz, nz)));
+      const V wn = dot3(wrx, wry, wrz, nx, ny, nz);
       const V rox = _mm512_fnmadd_pd(nx, wn, wrx), roy = _mm512_fnmadd_pd(ny, wn, wry), roz = _mm512_fnmadd_pd(nz, wn, wrz);
       const V hx = gather1(rollD, p4, m), hy = gather1(rollD + 1, p4, m), hz = gather1(rollD + 2, p4, m);
-      const V hn = _mm512_fmadd_pd(hx, nx, _mm512_fmadd_pd(hy, ny, _mm512_mul_pd(hz, nz)));
+      const V hn = dot3(hx, hy, hz, nx, ny, nz);
       const V krDt = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(kn, rStar), rStar), vdt);
       rtx = _mm512_fnmadd_pd(rox, krDt, _mm512_fnmadd_pd(nx, hn, hx));
       rty = _mm512_fnmadd_pd(roy, krDt, _mm512_fnmadd_pd(ny, hn, hy));
       rtz = _mm512_fnmadd_pd(roz, krDt, _mm512_fnmadd_pd(nz, hn, hz));
       const V lever = _mm512_mask_blend_pd(flag(oMinR), rStar, _mm512_min_pd(ri, rj));
       const V capR = _mm512_mul_pd(_mm512_mul_pd(param(oMuR), load), lever);
-      const V mk2 = _mm512_fmadd_pd(rtx, rtx, _mm512_fmadd_pd(rty, rty, _mm512_mul_pd(rtz, rtz)));
+      const V mk2 = dot3(rtx, rty, rtz, rtx, rty, rtz);
       const M limited = _mm512_mask_cmp_pd_mask(m, mk2, _mm512_mul_pd(capR, capR), _CMP_GT_OQ);
       if (limited) {
         const V toCap = _mm512_maskz_div_pd(limited, capR, _mm512_sqrt_pd(mk2));
@@ -288,9 +296,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
         rty = _mm512_mask_mul_pd(rty, limited, rty, toCap);
         rtz = _mm512_mask_mul_pd(rtz, limited, rtz, toCap);
       }
-      _mm512_mask_i64scatter_pd(rollD, m, p4, rtx, 8);
-      _mm512_mask_i64scatter_pd(rollD + 1, m, p4, rty, 8);
-      _mm512_mask_i64scatter_pd(rollD + 2, m, p4, rtz, 8);
+      scatter3(rollD, m, p4, rtx, rty, rtz);
     }
 
     // Forces and torques: i gets f and n x ft (-ci), j their opposites with
