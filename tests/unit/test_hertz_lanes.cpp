@@ -70,11 +70,8 @@ Bed makeBed(int materials, unsigned seed) {
   Bed b;
   b.materials = materials;
   const int n = kFirsts + kContacts;
-  b.pos.resize(n);
-  b.vel.resize(n);
-  b.omg.resize(n);
-  b.rad.resize(n);
-  b.mass.resize(n);
+  for (auto* v : {&b.pos, &b.vel, &b.omg}) v->resize(n);
+  for (auto* v : {&b.rad, &b.mass}) v->resize(n);
   b.material.resize(n);
   for (int a = 0; a < n; ++a) {
     b.rad[a] = 1e-3 * (0.8 + 0.4 * u(rng));
@@ -84,12 +81,9 @@ Bed makeBed(int materials, unsigned seed) {
     b.omg[a] = randomUnit(rng) * (50 * u(rng));
   }
   for (int i = 0; i < kFirsts; ++i) b.pos[i] = {0.01 * i, 0.002 * i, 0.005};
-  b.partner.resize(kContacts);
-  b.slot.resize(kContacts);
+  for (auto* v : {&b.partner, &b.slot, &b.nearP, &b.nearI}) v->resize(kContacts);
   b.hist.resize(kContacts);
   b.histExtra.resize(kContacts);
-  b.nearP.resize(kContacts);
-  b.nearI.resize(kContacts);
   for (int k = 0; k < kContacts; ++k) {
     const std::uint32_t p = static_cast<std::uint32_t>((5 * k + 3) % kContacts);
     const std::uint32_t i = static_cast<std::uint32_t>(k / 2), j = static_cast<std::uint32_t>(kFirsts + k);

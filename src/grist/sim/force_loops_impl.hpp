@@ -128,6 +128,20 @@ struct ForceLoops {
         }
       }
       nearStart[static_cast<std::size_t>(g1 - g0)] = nNear;
+      // (3) Each particle's sum of what its own pairs put on it, in pair
+      // order; at(k) gives contact k's {force, torque} from either layout.
+      const auto sumFirsts = [&](auto at) {
+        for (long long i = g0; i < g1; ++i) {
+          ForceTorque sum;
+          const std::size_t k1 = nearStart[static_cast<std::size_t>(i - g0) + 1];
+          for (std::size_t k = nearStart[static_cast<std::size_t>(i - g0)]; k < k1; ++k) {
+            const ForceTorque c = at(k);
+            sum.force += c.force;
+            sum.torque += c.torque;
+          }
+          firstSum[i] = sum;
+        }
+      };
       for (std::uint32_t k = 0; k < nApart; ++k) {
         const std::uint32_t p = apartP[k];
         onSecond[slot[p]] = ForceTorque{};
@@ -148,15 +162,9 @@ struct ForceLoops {
           hertzMindlinLanes<kRollingLanes>(
               {pos, vel, omg, rad, mass, material, partner, slot, hist, histExtra, onSecond, contactsOf, pairs, nm, dt},
               nearP, nearI, nNear, sums);
-          for (long long i = g0; i < g1; ++i) {
-            Vec3 fi, ti;  // what i's own pairs put on it, in pair order
-            const std::size_t k1 = nearStart[static_cast<std::size_t>(i - g0) + 1];
-            for (std::size_t k = nearStart[static_cast<std::size_t>(i - g0)]; k < k1; ++k) {
-              fi += Vec3{sums.fx[k], sums.fy[k], sums.fz[k]};
-              ti += Vec3{sums.tx[k], sums.ty[k], sums.tz[k]};
-            }
-            firstSum[i] = {fi, ti};
-          }
+          sumFirsts([&](std::size_t k) {
+            return ForceTorque{{sums.fx[k], sums.fy[k], sums.fz[k]}, {sums.tx[k], sums.ty[k], sums.tz[k]}};
+          });
           return;
         }
       }
@@ -222,15 +230,7 @@ struct ForceLoops {
         onFirst[k] = {f, nxft * (-ci) + res.rollingTorque};
         onSecond[slot[p]] = {-f, nxft * (-cj) - res.rollingTorque};
       }
-      for (long long i = g0; i < g1; ++i) {
-        Vec3 fi, ti;  // what i's own pairs put on it
-        const std::size_t k1 = nearStart[static_cast<std::size_t>(i - g0) + 1];
-        for (std::size_t k = nearStart[static_cast<std::size_t>(i - g0)]; k < k1; ++k) {
-          fi += onFirst[k].force;
-          ti += onFirst[k].torque;
-        }
-        firstSum[i] = {fi, ti};
-      }
+      sumFirsts([&](std::size_t k) { return onFirst[k]; });
     };
     const bool skip = L.skipApart;
 #pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
