@@ -4,11 +4,13 @@
 // (normal from j to i, overlap, contact-point velocity with arms r - d/2,
 // R* and m* as harmonic means), and evaluateContact, whose forces
 // test_contact_kernel checks against the closed forms of seed 002 eq. (1),
-// (2), (6), (8) and the constant-torque rolling spring, gives the expected
-// force, torques and springs, without and with rolling resistance. Thirteen
+// (2), (6), (8), the constant-torque rolling spring and the EPSD spring and
+// dashpot, gives the expected force, torques and springs, without rolling
+// resistance and with either rolling model. Thirteen
 // contacts (one full group of eight and a tail of five), two materials with
-// their own moduli, damping, friction, clipping and rolling lever arm,
-// springs empty, loaded and sliding, rolling springs below and on their cap,
+// their own moduli, damping, friction, clipping, rolling lever arm and
+// rolling damping, springs empty, loaded and sliding, rolling springs below
+// and on their cap (EPSD's dashpot acts only below it),
 // and first members that own two contacts each.
 #include <gtest/gtest.h>
 
@@ -35,17 +37,18 @@ auto& slotOf(PairParams& p) {
 }
 
 PairParams params(double eStar, double gStar, double beta, double muS, double muD, bool clip, double muR,
-                  bool minimumRadius) {
+                  bool minimumRadius, double etaR) {
   PairParams p;
   slotOf<NormalModels, HertzMindlinNormal>(p) = {eStar, beta, std::sqrt(2 * eStar), clip};
   slotOf<TangentialModels, MindlinTangential>(p) = {{muS, muD}, std::sqrt(8 * gStar), 8 * gStar};
   slotOf<RollingModels, ConstantTorqueRolling>(p) = {muR, minimumRadius};
+  slotOf<RollingModels, EpsdRolling>(p) = {muR, etaR, minimumRadius};
   return p;
 }
 
 struct Bed {
   std::vector<Vec3> pos, vel, omg;
-  std::vector<double> rad, mass;
+  std::vector<double> rad, mass, inertia;
   std::vector<int> material;
   std::vector<std::uint32_t> partner, slot, nearP, nearI, contactsOf;
   std::vector<PairHistory> hist;
@@ -71,11 +74,12 @@ Bed makeBed(int materials, unsigned seed) {
   b.materials = materials;
   const int n = kFirsts + kContacts;
   for (auto* v : {&b.pos, &b.vel, &b.omg}) v->resize(n);
-  for (auto* v : {&b.rad, &b.mass}) v->resize(n);
+  for (auto* v : {&b.rad, &b.mass, &b.inertia}) v->resize(n);
   b.material.resize(n);
   for (int a = 0; a < n; ++a) {
     b.rad[a] = 1e-3 * (0.8 + 0.4 * u(rng));
     b.mass[a] = 2500 * 4.18879 * std::pow(b.rad[a], 3);
+    b.inertia[a] = 0.4 * b.mass[a] * b.rad[a] * b.rad[a];
     b.material[a] = materials == 1 ? 0 : static_cast<int>(rng() % 2);
     b.vel[a] = randomUnit(rng) * (0.2 * u(rng));
     b.omg[a] = randomUnit(rng) * (50 * u(rng));
@@ -109,8 +113,10 @@ Bed makeBed(int materials, unsigned seed) {
   // Contacts 9 and 10 slide fast: their springs pass the Coulomb cap this step.
   b.vel[kFirsts + 9] = b.vel[kFirsts + 9] + Vec3{3, -2, 1};
   b.vel[kFirsts + 10] = b.vel[kFirsts + 10] + Vec3{-2, 0, 3};
-  b.pairs = {params(5e6, 2e6, 0.3, 0.5, 0.4, true, 0.05, false), params(3e7, 1e7, 0.1, 0.3, 0.25, false, 0.2, true),
-             params(3e7, 1e7, 0.1, 0.3, 0.25, false, 0.2, true), params(1e6, 4e5, 0.6, 0.8, 0.6, true, 0.01, false)};
+  b.pairs = {params(5e6, 2e6, 0.3, 0.5, 0.4, true, 0.05, false, 0.3),
+             params(3e7, 1e7, 0.1, 0.3, 0.25, false, 0.2, true, 0.6),
+             params(3e7, 1e7, 0.1, 0.3, 0.25, false, 0.2, true, 0.6),
+             params(1e6, 4e5, 0.6, 0.8, 0.6, true, 0.01, false, 0.15)};
   if (materials == 1) b.pairs.resize(1);
   b.onSecond.assign(kContacts, ForceTorque{{7, 7, 7}, {7, 7, 7}});
   b.contactsOf.assign(kFirsts, 0);
@@ -124,7 +130,7 @@ struct Expected {
 };
 
 /// Contact k evaluated alone, its geometry by the textbook formulas.
-template <bool Rolling>
+template <class Rolling>
 Expected alone(const Bed& b, int k) {
   const std::uint32_t p = b.nearP[k], i = b.nearI[k], j = b.partner[p];
   const Vec3 d = b.pos[i] - b.pos[j];
@@ -141,11 +147,14 @@ Expected alone(const Bed& b, int k) {
   g.radius = ri * rj / (ri + rj);
   g.mass = b.mass[i] * b.mass[j] / (b.mass[i] + b.mass[j]);
   g.minRadius = std::min(ri, rj);
+  // EPSD's rolling inertia, Ai et al. (2011) eq. (21): each body's inertia
+  // about the contact point, I + m r^2, in series.
+  const double Ii = b.inertia[i] + b.mass[i] * ri * ri, Ij = b.inertia[j] + b.mass[j] * rj * rj;
+  g.rollingInertia = Ii * Ij / (Ii + Ij);
   g.dt = kDt;
   ContactHistory h = joinHistory(b.hist[p], &b.histExtra[p]);
   const PairParams& pp = b.pairs[b.material[i] * b.materials + b.material[j]];
-  using RollingModel = std::conditional_t<Rolling, ConstantTorqueRolling, NoRolling>;
-  const ContactResult r = evaluateContact<HertzMindlinNormal, MindlinTangential, RollingModel, NoAdhesion>(g, pp, h);
+  const ContactResult r = evaluateContact<HertzMindlinNormal, MindlinTangential, Rolling, NoAdhesion>(g, pp, h);
   const Vec3 f = g.normal * r.normalForce + r.tangentialForce;
   const Vec3 nxft = cross(g.normal, r.tangentialForce);
   Expected e;
@@ -164,21 +173,22 @@ void expectNear(const Vec3& got, const Vec3& want, double scale, const char* wha
 
 /// Runs the lanes over the first `count` contacts and checks each of them,
 /// and that the others' slots and springs are untouched.
-template <bool Rolling>
+template <class R>
 void checkLanes(int materials, unsigned seed, int count) {
 #if GRIST_HERTZ_LANES
+  constexpr bool Rolling = !std::is_same_v<R, NoRolling>;
   Bed b = makeBed(materials, seed);
   std::vector<Expected> want;
-  for (int k = 0; k < kContacts; ++k) want.push_back(alone<Rolling>(b, k));
+  for (int k = 0; k < kContacts; ++k) want.push_back(alone<R>(b, k));
   const std::vector<PairHistory> before = b.hist;
   const std::vector<PairHistoryExtra> extraBefore = b.histExtra;
   std::vector<double> sums(6 * kContacts, -1);
   const LaneSums out{&sums[0], &sums[kContacts], &sums[2 * kContacts], &sums[3 * kContacts], &sums[4 * kContacts],
                      &sums[5 * kContacts]};
-  hertzMindlinLanes<Rolling>({b.pos.data(), b.vel.data(), b.omg.data(), b.rad.data(), b.mass.data(),
-                              b.material.data(), b.partner.data(), b.slot.data(), b.hist.data(), b.histExtra.data(),
-                              b.onSecond.data(), b.contactsOf.data(), b.pairs.data(), b.materials, kDt},
-                             b.nearP.data(), b.nearI.data(), static_cast<std::uint32_t>(count), out);
+  hertzMindlinLanes<R>({b.pos.data(), b.vel.data(), b.omg.data(), b.rad.data(), b.mass.data(), b.inertia.data(),
+                        b.material.data(), b.partner.data(), b.slot.data(), b.hist.data(), b.histExtra.data(),
+                        b.onSecond.data(), b.contactsOf.data(), b.pairs.data(), b.materials, kDt},
+                       b.nearP.data(), b.nearI.data(), static_cast<std::uint32_t>(count), out);
   int sliding = 0, capped = 0;
   for (int k = 0; k < kContacts; ++k) {
     const std::uint32_t p = b.nearP[k];
@@ -230,18 +240,24 @@ void checkLanes(int materials, unsigned seed, int count) {
 }  // namespace
 
 TEST(HertzLanes, TwoMaterialsGatherTheirPairsParameters) {
-  for (unsigned seed : {1u, 2u, 3u}) checkLanes<false>(2, seed, kContacts);
+  for (unsigned seed : {1u, 2u, 3u}) checkLanes<NoRolling>(2, seed, kContacts);
 }
 
-TEST(HertzLanes, OneMaterialBroadcastsItsParameters) { checkLanes<false>(1, 4, kContacts); }
+TEST(HertzLanes, OneMaterialBroadcastsItsParameters) { checkLanes<NoRolling>(1, 4, kContacts); }
 
 TEST(HertzLanes, ATailOfFewerThanEightWritesOnlyItsOwn) {
-  checkLanes<false>(2, 5, 5);
-  checkLanes<false>(1, 6, 11);
+  checkLanes<NoRolling>(2, 5, 5);
+  checkLanes<NoRolling>(1, 6, 11);
 }
 
 TEST(HertzLanes, ConstantTorqueRollingSpring) {
-  for (unsigned seed : {7u, 8u, 9u}) checkLanes<true>(2, seed, kContacts);
-  checkLanes<true>(1, 10, kContacts);
-  checkLanes<true>(2, 11, 6);
+  for (unsigned seed : {7u, 8u, 9u}) checkLanes<ConstantTorqueRolling>(2, seed, kContacts);
+  checkLanes<ConstantTorqueRolling>(1, 10, kContacts);
+  checkLanes<ConstantTorqueRolling>(2, 11, 6);
+}
+
+TEST(HertzLanes, EpsdRollingSpringAndDashpot) {
+  for (unsigned seed : {12u, 13u, 14u}) checkLanes<EpsdRolling>(2, seed, kContacts);
+  checkLanes<EpsdRolling>(1, 15, kContacts);
+  checkLanes<EpsdRolling>(2, 16, 7);
 }

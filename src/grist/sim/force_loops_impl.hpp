@@ -54,13 +54,12 @@ struct ForceLoops {
     std::uint8_t* __restrict mayHold = L.mayHold.data();
     std::uint32_t* __restrict contactsOf = sim.pairContactsOf_.data();
     // Hertz-Mindlin without adhesion, without rolling resistance or with the
-    // constant-torque spring: eight contacts at a time where the build has
-    // AVX-512 (hertz_mindlin_lanes.hpp). The rolling springs must be kept
-    // (they are in any run that has the model).
-    constexpr bool kRollingLanes = std::is_same_v<R, ConstantTorqueRolling>;
+    // constant-torque or EPSD spring: eight contacts at a time where the
+    // build has AVX-512 (hertz_mindlin_lanes.hpp). The rolling springs must
+    // be kept (they are in any run that has the model).
+    constexpr bool kRollingLanes = kLaneRolling<R> && !std::is_same_v<R, NoRolling>;
     constexpr bool kLanes = GRIST_HERTZ_LANES && std::is_same_v<N, HertzMindlinNormal> &&
-                            std::is_same_v<T, MindlinTangential> &&
-                            (std::is_same_v<R, NoRolling> || kRollingLanes) && std::is_same_v<A, NoAdhesion>;
+                            std::is_same_v<T, MindlinTangential> && kLaneRolling<R> && std::is_same_v<A, NoAdhesion>;
     [[maybe_unused]] const bool lanes = kLanes && (!kRollingLanes || extra);
 
     // In groups of kGroup particles, three passes. (1) Each candidate pair
@@ -159,8 +158,8 @@ struct ForceLoops {
           const std::size_t c = nearPair.size();
           double* const fl = firstLanes.data();
           const LaneSums sums{fl, fl + c, fl + 2 * c, fl + 3 * c, fl + 4 * c, fl + 5 * c};
-          hertzMindlinLanes<kRollingLanes>(
-              {pos, vel, omg, rad, mass, material, partner, slot, hist, histExtra, onSecond, contactsOf, pairs, nm, dt},
+          hertzMindlinLanes<R>(
+              {pos, vel, omg, rad, mass, inertia, material, partner, slot, hist, histExtra, onSecond, contactsOf, pairs, nm, dt},
               nearP, nearI, nNear, sums);
           sumFirsts([&](std::size_t k) {
             return ForceTorque{{sums.fx[k], sums.fy[k], sums.fz[k]}, {sums.tx[k], sums.ty[k], sums.tz[k]}};

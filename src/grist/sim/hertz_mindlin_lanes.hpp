@@ -1,19 +1,23 @@
 // The pair loop's contact law eight contacts at a time (AVX-512), for the
 // runs whose every pair is Hertz-Mindlin with the Mindlin tangential spring,
-// no adhesion, and either no rolling resistance (the settle benchmark, the
-// peers' decks) or the constant-torque rolling spring (bench/settle.yaml). The scalar loop (force_loops_impl.hpp) spends about 274
+// no adhesion, and no rolling resistance (the settle benchmark, the peers'
+// decks), the constant-torque rolling spring (bench/settle.yaml, the lifted
+// cylinder) or the EPSD spring and dashpot (the rice beds and hoppers,
+// bench/rice_bed.yaml). The scalar loop (force_loops_impl.hpp) spends about 274
 // instructions a contact and is bound by their count, not by memory
 // (docs/performance.md, "Where the pair loop's time is not"); here each
 // instruction serves eight contacts, their inputs fetched by hardware
 // gathers straight from the particle arrays. The arithmetic is the scalar
 // loop's, step for step: seed 002 eq. (1), (2), (6), (8) and the Coulomb
 // spring of coulomb_spring.hpp, and the rolling spring of rolling_spring.hpp
-// with k_r = k_n R*^2 (rolling_constant_torque.hpp). Only the rounding of fused multiply-adds
+// with k_r = k_n R*^2 (rolling_constant_torque.hpp) or k_r = 2.25 k_n mu_r^2
+// R*^2 and its dashpot (rolling_epsd.hpp). Only the rounding of fused multiply-adds
 // may differ from the scalar loop's, which is why this path is chosen for
 // a whole run, never pair by pair.
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__AVX512BW__)
 #include <immintrin.h>
@@ -28,6 +32,11 @@
 
 namespace grist {
 
+/// The rolling models the lanes evaluate.
+template <class R>
+inline constexpr bool kLaneRolling = std::is_same_v<R, NoRolling> || std::is_same_v<R, ConstantTorqueRolling> ||
+                                     std::is_same_v<R, EpsdRolling>;
+
 /// What the lane loop reads and writes; pointers into the particle store,
 /// the pair list and the group's work arrays.
 struct HertzLaneInputs {
@@ -36,11 +45,12 @@ struct HertzLaneInputs {
   const Vec3* omg;
   const double* rad;
   const double* mass;
+  const double* inertia;  ///< read only with the EPSD dashpot
   const int* material;
   const std::uint32_t* partner;
   const std::uint32_t* slot;
   PairHistory* hist;
-  PairHistoryExtra* histExtra;  ///< the rolling springs (read only with Rolling)
+  PairHistoryExtra* histExtra;  ///< the rolling springs (read only with a rolling model)
   ForceTorque* onSecond;
   std::uint32_t* contactsOf;
   const PairParams* pairs;
@@ -96,11 +106,14 @@ GRIST_ALWAYS_INLINE I gatherU32(const std::uint32_t* base, I idx, M m) {
 /// Evaluates nNear contacts (the pair indices nearP, their first members
 /// nearI), writing each first member's share into out and the second's into
 /// its reverse slot, the springs into the histories, and counting contacts.
-/// Rolling: with the constant-torque rolling spring.
-template <bool Rolling>
+/// R: the rolling model, one of kLaneRolling's.
+template <class R>
 void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, const std::uint32_t* nearI,
-                              std::uint32_t nNear, const LaneSums& out) {
+                       std::uint32_t nNear, const LaneSums& out) {
   using namespace lanes;
+  static_assert(kLaneRolling<R>);
+  constexpr bool Rolling = !std::is_same_v<R, NoRolling>;
+  constexpr bool Epsd = std::is_same_v<R, EpsdRolling>;
   // Local copies: read through `in`, each would be reloaded after every
   // scatter (which may alias it).
   const Vec3* __restrict pos = in.pos;
@@ -108,6 +121,7 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
   const Vec3* __restrict omg = in.omg;
   const double* __restrict rad = in.rad;
   const double* __restrict mass = in.mass;
+  const double* __restrict inertia = in.inertia;
   const int* __restrict material = in.material;
   const std::uint32_t* __restrict partner = in.partner;
   const std::uint32_t* __restrict slot = in.slot;
@@ -130,8 +144,12 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
                     oSqrt2E = offsetOf(&hm0.sqrtTwoYoungsStar), oClip = offsetOf(&hm0.clip),
                     oMuS = offsetOf(&mt0.friction.muStatic), oMuD = offsetOf(&mt0.friction.muDynamic),
                     oSqrt8G = offsetOf(&mt0.sqrtEightShearStar), o8G = offsetOf(&mt0.eightShearStar);
-  const auto& ct0 = std::get<IndexIn<RollingModels, ConstantTorqueRolling>::value>(p0.rolling);
-  const std::size_t oMuR = offsetOf(&ct0.muRolling), oMinR = offsetOf(&ct0.minimumRadius);
+  // The rolling model's fields (constant torque's where there is none; unread).
+  using RollingParams = std::conditional_t<Rolling, R, ConstantTorqueRolling>;
+  const auto& rp0 = std::get<IndexIn<RollingModels, RollingParams>::value>(p0.rolling);
+  const std::size_t oMuR = offsetOf(&rp0.muRolling), oMinR = offsetOf(&rp0.minimumRadius);
+  std::size_t oEtaR = 0;
+  if constexpr (Epsd) oEtaR = offsetOf(&rp0.damping);
   double* __restrict rollD = reinterpret_cast<double*>(in.histExtra);
   static_assert(sizeof(PairHistoryExtra) == 32 && offsetof(PairHistoryExtra, roll) == 0);
   const bool onePair = in.materials == 1;
@@ -274,20 +292,28 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
 
     // The rolling spring (rolling_spring.hpp): the held torque projected into
     // the tangent plane, driven by the rolling part of omega_i - omega_j with
-    // k_r = k_n R*^2, capped at mu_r F_n R_r.
+    // k_r = k_n R*^2 (constant torque) or 2.25 k_n mu_r^2 R*^2 (EPSD, Ai et
+    // al. 2011 eq. 20), capped at mu_r F_n R_r.
     V rtx = zero, rty = zero, rtz = zero;
     if constexpr (Rolling) {
+      const V muR = param(oMuR);
       const V wrx = _mm512_sub_pd(wix, wjx), wry = _mm512_sub_pd(wiy, wjy), wrz = _mm512_sub_pd(wiz, wjz);
       const V wn = dot3(wrx, wry, wrz, nx, ny, nz);
       const V rox = _mm512_fnmadd_pd(nx, wn, wrx), roy = _mm512_fnmadd_pd(ny, wn, wry), roz = _mm512_fnmadd_pd(nz, wn, wrz);
       const V hx = gather1(rollD, p4, m), hy = gather1(rollD + 1, p4, m), hz = gather1(rollD + 2, p4, m);
       const V hn = dot3(hx, hy, hz, nx, ny, nz);
-      const V krDt = _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(kn, rStar), rStar), vdt);
+      V kr;
+      if constexpr (Epsd)
+        kr = _mm512_mul_pd(
+            _mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(_mm512_mul_pd(splat(2.25), kn), muR), muR), rStar), rStar);
+      else
+        kr = _mm512_mul_pd(_mm512_mul_pd(kn, rStar), rStar);
+      const V krDt = _mm512_mul_pd(kr, vdt);
       rtx = _mm512_fnmadd_pd(rox, krDt, _mm512_fnmadd_pd(nx, hn, hx));
       rty = _mm512_fnmadd_pd(roy, krDt, _mm512_fnmadd_pd(ny, hn, hy));
       rtz = _mm512_fnmadd_pd(roz, krDt, _mm512_fnmadd_pd(nz, hn, hz));
       const V lever = _mm512_mask_blend_pd(flag(oMinR), rStar, _mm512_min_pd(ri, rj));
-      const V capR = _mm512_mul_pd(_mm512_mul_pd(param(oMuR), load), lever);
+      const V capR = _mm512_mul_pd(_mm512_mul_pd(muR, load), lever);
       const V mk2 = dot3(rtx, rty, rtz, rtx, rty, rtz);
       const M limited = _mm512_mask_cmp_pd_mask(m, mk2, _mm512_mul_pd(capR, capR), _CMP_GT_OQ);
       if (limited) {
@@ -297,6 +323,20 @@ void hertzMindlinLanes(const HertzLaneInputs& in, const std::uint32_t* nearP, co
         rtz = _mm512_mask_mul_pd(rtz, limited, rtz, toCap);
       }
       scatter3(rollD, m, p4, rtx, rty, rtz);
+      if constexpr (Epsd) {
+        // EPSD's dashpot below the cap, eta_r 2 sqrt(I_r k_r) against the
+        // rolling omega, I_r = I_i' I_j' / (I_i' + I_j') with I' = I + m r^2
+        // (Ai et al. 2011 eq. 21-22; rolling_epsd.hpp); the spring alone is kept.
+        const V Iri = _mm512_fmadd_pd(_mm512_mul_pd(mi, ri), ri, gather1(inertia, i, m));
+        const V Irj = _mm512_fmadd_pd(_mm512_mul_pd(mj, rj), rj, gather1(inertia, j, m));
+        const V rollingInertia = _mm512_div_pd(_mm512_mul_pd(Iri, Irj), _mm512_add_pd(Iri, Irj));
+        const V c = _mm512_mul_pd(_mm512_mul_pd(param(oEtaR), splat(2.0)),
+                                  _mm512_sqrt_pd(_mm512_mul_pd(rollingInertia, kr)));
+        const M free = static_cast<M>(~limited & m);
+        rtx = _mm512_mask_blend_pd(free, rtx, _mm512_fnmadd_pd(rox, c, rtx));
+        rty = _mm512_mask_blend_pd(free, rty, _mm512_fnmadd_pd(roy, c, rty));
+        rtz = _mm512_mask_blend_pd(free, rtz, _mm512_fnmadd_pd(roz, c, rtz));
+      }
     }
 
     // Forces and torques: i gets f and n x ft (-ci), j their opposites with
