@@ -71,9 +71,8 @@ struct ForceLoops {
     // predictor misses, and each miss cost the overlap of one contact's
     // evaluation with the next (the law alone: 17 ns a contact when contacts
     // overlap in the core, 28 ns one after another; docs/performance.md).
-    // Dynamic: the pairs per particle vary (a bed's bottom against falling
-    // grains), and every group writes only its own slots, so the schedule
-    // cannot change the result.
+    // Every group writes only its own slots, so how the groups are shared
+    // among the threads (below) cannot change the result.
     constexpr long long kGroup = 64;
     constexpr std::uint32_t kAhead = 6;  // pairs in range fetched ahead (skipApart)
     const long long groups = (n + kGroup - 1) / kGroup;
@@ -232,10 +231,22 @@ struct ForceLoops {
       sumFirsts([&](std::size_t k) { return onFirst[k]; });
     };
     const bool skip = L.skipApart;
-#pragma omp parallel for schedule(dynamic, 8) if (worthThreads(static_cast<std::size_t>(n)))
-    for (long long gi = 0; gi < groups; ++gi) {
-      if (skip) group(gi, std::true_type{});
-      else group(gi, std::false_type{});
+    // Each thread takes one contiguous run of groups holding its share of
+    // the candidate pairs. Contiguous: what a thread writes here (each
+    // particle's sum, the slots of its partners, mostly of nearby index) it
+    // reads back in the gather below, split the same way in blocks.
+    // Interleaved chunks sent half of those lines to the other core each
+    // step, and where the two cores share no cache that cost the second
+    // thread a third of its gain (docs/performance.md, "Two threads that
+    // keep their own particles"). By candidates: a bed and the grains still
+    // falling onto it differ several times in pairs per particle.
+#pragma omp parallel if (worthThreads(static_cast<std::size_t>(n)))
+    {
+      const auto [gBegin, gEnd] = shareOfGroups(start, n, kGroup, groups);
+      for (long long gi = gBegin; gi < gEnd; ++gi) {
+        if (skip) group(gi, std::true_type{});
+        else group(gi, std::false_type{});
+      }
     }
 
     // The gather, in the reduction blocks: where this pass also ends the
@@ -248,61 +259,64 @@ struct ForceLoops {
     const std::size_t nw = sim.walls_.size();
     const long long block = static_cast<long long>(kReductionBlock);
     const long long blocks = static_cast<long long>(reductionBlocks(static_cast<std::size_t>(n)));
-#pragma omp parallel for schedule(static) if (worthThreads(static_cast<std::size_t>(n)))
-    for (long long b = 0; b < blocks; ++b) {
-      const long long i0 = b * block, i1 = std::min(n, i0 + block);
-      if (finish) sim.wallNarrowPhase(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1));
-      for (long long i = i0; i < i1; ++i) {
-        Vec3 f = g * mass[i] + firstSum[i].force;
-        Vec3 t = firstSum[i].torque;
-        const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
-        for (std::uint32_t k = r0; k < r1; ++k) {
-          f += onSecond[k].force;
-          t += onSecond[k].torque;
-        }
-        std::uint32_t touching = 0;
-        const double ri = rad[i], mi = mass[i], Ii = inertia[i];
-        const Vec3 vi = P.velocity[i], wi = P.omega[i];
-        for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
-          if (!W.active[k]) continue;
-          const SurfaceRef& s = sim.surfaces_[W.surface[k]];
-          const WallState& ws = sim.walls_[s.wall];
-          ContactGeometry cg;
-          cg.normal = W.normal[k];
-          cg.overlap = ri - W.distance[k];
-          if (cg.overlap > 0) ++touching;
-          const double ci = ri - 0.5 * cg.overlap;
-          const Vec3 vrel = vi - wallVelocityAt(ws, W.point[k]) - cross(wi * ci, cg.normal);
-          const double vn = dot(vrel, cg.normal);
-          cg.overlapRate = -vn;
-          cg.tangentialVelocity = vrel - cg.normal * vn;
-          cg.relativeOmega = wi - ws.velocity.angular;
-          cg.radius = ri;
-          cg.minRadius = ri;
-          cg.mass = mi;
-          cg.rollingInertia = Ii + mi * ri * ri;
-          cg.dt = dt;
-          const ContactResult res =
-              evaluateContact<N, T, R, A>(cg, pairs[material[i] * nm + s.material], W.history[k]);
-          const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
-          W.force[k] = fw;
-          f += fw;
-          t += cross(cg.normal, res.tangentialForce) * (-ci) + res.rollingTorque;
-        }
-        sim.wallContactsOf_[i] = touching;
-        P.force[i] = f;
-        P.torque[i] = t;
-      }
-      if (finish) {
-        if (nw > 0)
-          sim.tallyWallContacts(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
-                                sim.wallTally_.data() + b * nw);
-        double kinetic = 0;
+#pragma omp parallel if (worthThreads(static_cast<std::size_t>(n)))
+    {
+      const auto [bBegin, bEnd] = shareOfGroups(start, n, block, blocks);  // the pair loop's split, in blocks
+      for (long long b = bBegin; b < bEnd; ++b) {
+        const long long i0 = b * block, i1 = std::min(n, i0 + block);
+        if (finish) sim.wallNarrowPhase(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1));
         for (long long i = i0; i < i1; ++i) {
-          halfKick(P.velocity[i], P.omega[i], P.force[i], P.torque[i], halfStep, P.invMass[i], P.invInertia[i]);
-          kinetic += kineticEnergy(P.velocity[i], P.omega[i], mass[i], inertia[i]);
+          Vec3 f = g * mass[i] + firstSum[i].force;
+          Vec3 t = firstSum[i].torque;
+          const std::uint32_t r0 = L.reverseStart[i], r1 = L.reverseStart[i + 1];
+          for (std::uint32_t k = r0; k < r1; ++k) {
+            f += onSecond[k].force;
+            t += onSecond[k].torque;
+          }
+          std::uint32_t touching = 0;
+          const double ri = rad[i], mi = mass[i], Ii = inertia[i];
+          const Vec3 vi = P.velocity[i], wi = P.omega[i];
+          for (std::uint32_t k = W.start[i]; k < W.start[i + 1]; ++k) {
+            if (!W.active[k]) continue;
+            const SurfaceRef& s = sim.surfaces_[W.surface[k]];
+            const WallState& ws = sim.walls_[s.wall];
+            ContactGeometry cg;
+            cg.normal = W.normal[k];
+            cg.overlap = ri - W.distance[k];
+            if (cg.overlap > 0) ++touching;
+            const double ci = ri - 0.5 * cg.overlap;
+            const Vec3 vrel = vi - wallVelocityAt(ws, W.point[k]) - cross(wi * ci, cg.normal);
+            const double vn = dot(vrel, cg.normal);
+            cg.overlapRate = -vn;
+            cg.tangentialVelocity = vrel - cg.normal * vn;
+            cg.relativeOmega = wi - ws.velocity.angular;
+            cg.radius = ri;
+            cg.minRadius = ri;
+            cg.mass = mi;
+            cg.rollingInertia = Ii + mi * ri * ri;
+            cg.dt = dt;
+            const ContactResult res =
+                evaluateContact<N, T, R, A>(cg, pairs[material[i] * nm + s.material], W.history[k]);
+            const Vec3 fw = cg.normal * res.normalForce + res.tangentialForce;
+            W.force[k] = fw;
+            f += fw;
+            t += cross(cg.normal, res.tangentialForce) * (-ci) + res.rollingTorque;
+          }
+          sim.wallContactsOf_[i] = touching;
+          P.force[i] = f;
+          P.torque[i] = t;
         }
-        sim.kineticOfBlock_[static_cast<std::size_t>(b)] = kinetic;
+        if (finish) {
+          if (nw > 0)
+            sim.tallyWallContacts(static_cast<std::size_t>(i0), static_cast<std::size_t>(i1),
+                                  sim.wallTally_.data() + b * nw);
+          double kinetic = 0;
+          for (long long i = i0; i < i1; ++i) {
+            halfKick(P.velocity[i], P.omega[i], P.force[i], P.torque[i], halfStep, P.invMass[i], P.invInertia[i]);
+            kinetic += kineticEnergy(P.velocity[i], P.omega[i], mass[i], inertia[i]);
+          }
+          sim.kineticOfBlock_[static_cast<std::size_t>(b)] = kinetic;
+        }
       }
     }
   }
