@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 #include <omp.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "grist/core/error.hpp"
 
@@ -55,6 +57,21 @@ ThreadChoice chooseThreads(int requested) {
 void ensurePassiveWaiting(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  // Where the user asked for binding (OMP_PROC_BIND, OMP_PLACES), libgomp
+  // has already pinned this thread to the first place, and exec keeps that
+  // mask: the new image would see one place's cores and cap --threads to
+  // them. Its places together are the cores it was given.
+  if (omp_get_proc_bind() != omp_proc_bind_false) {
+    cpu_set_t all;
+    CPU_ZERO(&all);
+    for (int place = 0; place < omp_get_num_places(); ++place) {
+      std::vector<int> ids(static_cast<std::size_t>(omp_get_place_num_procs(place)));
+      omp_get_place_proc_ids(place, ids.data());
+      for (int id : ids)
+        if (id >= 0 && id < CPU_SETSIZE) CPU_SET(id, &all);
+    }
+    if (CPU_COUNT(&all) > 0) sched_setaffinity(0, sizeof all, &all);
+  }
   execv("/proc/self/exe", argv);
   // No /proc (or exec refused): carry on with libgomp's default spinning.
   unsetenv("OMP_WAIT_POLICY");
