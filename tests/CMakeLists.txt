@@ -174,26 +174,21 @@ set_tests_properties(cli_plot PROPERTIES LABELS unit)
 add_test(NAME cli_fit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fit.sh $<TARGET_FILE:grist> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_fit PROPERTIES LABELS unit)
 
-# Beverloo's law for a flat-bottomed bin (issue 11, item 5): two orifices in
-# CI (89 s of CPU time measured), all three in the opt-in calibration label.
+# Beverloo's law for a flat-bottomed bin (issue 11, item 5): the three
+# orifices in CI (80 s on one core, 2026-12-18).
 add_executable(test_beverloo_discharge verification/test_beverloo_discharge.cpp)
 target_link_libraries(test_beverloo_discharge PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
 target_compile_options(test_beverloo_discharge PRIVATE ${GRIST_OPT_FLAGS})
-add_test(NAME test_beverloo_discharge COMMAND test_beverloo_discharge --gtest_filter=BeverlooDischarge.OrificesOf6dAnd7p5d)
+add_test(NAME test_beverloo_discharge COMMAND test_beverloo_discharge)
 set_tests_properties(test_beverloo_discharge PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
-add_test(NAME calibration_beverloo_three_orifices COMMAND test_beverloo_discharge)
-set_tests_properties(calibration_beverloo_three_orifices PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
 
-# Heap angle against rolling and sliding friction (issue 11, item 6): end
-# points and middle over two seeds (verification, about 2 min on one core),
-# and every friction over three seeds (calibration, opt-in).
+# Heap angle against rolling and sliding friction (issue 11, item 6): every
+# friction over three seeds (about 100 s on one core).
 add_executable(test_heap_friction_trend verification/test_heap_friction_trend.cpp)
 target_link_libraries(test_heap_friction_trend PRIVATE grist_lib GTest::gtest GTest::gtest_main grist_warnings)
 target_compile_options(test_heap_friction_trend PRIVATE ${GRIST_OPT_FLAGS})
-add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.EndPointsAndMiddleOverTwoSeeds)
+add_test(NAME test_heap_friction_trend COMMAND test_heap_friction_trend)
 set_tests_properties(test_heap_friction_trend PROPERTIES LABELS verification ENVIRONMENT OMP_WAIT_POLICY=passive)
-add_test(NAME calibration_heap_friction_trend COMMAND test_heap_friction_trend --gtest_filter=HeapFrictionTrend.AllFrictionsOverThreeSeeds)
-set_tests_properties(calibration_heap_friction_trend PROPERTIES LABELS calibration ENVIRONMENT OMP_WAIT_POLICY=passive)
 
 # Two targets, two frictions (issue 13): the wedge-hopper study recovers the
 # frictions of its synthetic lab values (docs/calibrate.md); 22 runs, about

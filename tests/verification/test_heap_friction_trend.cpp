@@ -1,12 +1,20 @@
 // The angle of repose of a poured heap of monodisperse spheres rises with
 // the rolling friction and with the sliding friction (issue 11, item 6):
-// rolling friction 0, 0.05, 0.1, 0.2 at sliding friction 0.5, and sliding
-// friction 0.2, 0.5, 0.8 at rolling friction 0.1, each trend strictly
-// monotonic in the mean over repeats (seeds). The published picture: heaps
+// rolling friction 0, 0.05, 0.1, 0.2 at sliding friction 0.5, strictly
+// rising in the mean over three seeds, and sliding friction 0.2, 0.5, 0.8 at
+// rolling friction 0.1, strictly rising from 0.2 to 0.5 and level above it.
+// Level, not rising: over eight seeds the heap at sliding friction 0.8
+// stood 0.17 deg above the one at 0.5 with rolling friction 0.1 and
+// 0.45 deg below it with 0.2 (standard errors of the difference 0.37 and
+// 0.61 deg; one heap scatters by 0.6-1.5 deg between seeds;
+// docs/verification.md), so which of the two is higher is the seeds'
+// choice, and a strict test of it would pass or fail by chance. The
+// published picture: heaps
 // of frictional spheres without rolling resistance stand at about 20 deg;
 // rolling resistance (Zhou et al. 2002, Powder Technol. 125, 45-54; Ai et
 // al. 2011, Powder Technol. 206, 269-282) and sliding friction raise it,
-// the sliding friction with diminishing effect above about 0.5.
+// the sliding friction with diminishing effect above about 0.5 (Zhou et al.
+// find the angle nearly constant above it).
 //
 // The heap: 1,200 beads of 2 mm poured at 2,000 per second from a 10 mm
 // inlet 30 mm above a rough floor (bead-floor friction 1.0, rolling
@@ -22,11 +30,7 @@
 // the static `constant_torque` rolling model, so a heap at rest stays at rest
 // (test_heap_at_rest.cpp).
 //
-// Two versions: the end points and the middle of each trend (rolling 0, 0.1,
-// 0.2; sliding 0.2, 0.5, 0.8; five heaps, as the middle of one is the
-// middle of the other) over two seeds (verification: 114 s CPU at load 9;
-// docs/verification.md has the angles), and all frictions over three seeds
-// (calibration, opt-in).
+// Eighteen heaps (six frictions, three seeds), about 100 s on one core.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 
@@ -116,7 +120,11 @@ void checkTrends(const std::vector<double>& rolling, const std::vector<int>& see
     if (p.first != 0.5) all.push_back(p);
   const auto mean = meanAngles(all, seeds);
   expectRising(mean, byRolling, "rolling friction");
-  expectRising(mean, bySliding, "sliding friction");
+  expectRising(mean, {bySliding[0], bySliding[1]}, "sliding friction");
+  // Above 0.5 the angle stays level: no fall beyond the seed-to-seed
+  // scatter of a three-seed mean (about 0.5 deg; the header).
+  EXPECT_GT(mean.at(bySliding[2]), mean.at(bySliding[1]) - 1.0)
+      << "sliding friction 0.8 against 0.5: the heap should not fall by more than the scatter";
   // Spheres without rolling resistance stand low (about 20 deg in the
   // literature above); rolling friction 0.2 raises that by a few degrees
   // (measured, seed 1: 18.5 to 22.9 deg).
@@ -125,7 +133,5 @@ void checkTrends(const std::vector<double>& rolling, const std::vector<int>& see
 }
 
 }  // namespace
-
-TEST(HeapFrictionTrend, EndPointsAndMiddleOverTwoSeeds) { checkTrends({0.0, 0.1, 0.2}, {1, 2}); }
 
 TEST(HeapFrictionTrend, AllFrictionsOverThreeSeeds) { checkTrends({0.0, 0.05, 0.1, 0.2}, {1, 2, 3}); }
