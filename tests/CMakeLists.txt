@@ -13,6 +13,7 @@ endfunction()
 
 grist_test(test_size_distribution unit unit/test_size_distribution.cpp)
 grist_test(test_walls unit unit/test_walls.cpp)
+grist_test(test_share_of_groups unit unit/test_share_of_groups.cpp)
 grist_test(test_io unit unit/test_io.cpp)
 grist_test(test_restitution_map unit unit/test_restitution_map.cpp)
 grist_test(test_scenario_errors unit unit/test_scenario_errors.cpp)

@@ -126,6 +126,21 @@ TEST(MeasureErrors, ParticleIdBeyondThePlannedCount) {
   expectError("particles: [3]", "particles: [10]", "measure[1].particles", {"ids from 0 to 9", "found 10"});
 }
 
+TEST(MeasureErrors, ParticleIdBeyondARateInsertionsTotal) {
+  // A second insertion, by rate with a total of 5: ids 0-14 are planned.
+  const std::string withRate = test::replaceOnce(
+      kBase, "stages:\n",
+      "  - {particles: bead, rate: {particles_per_second: 1000}, count: 5,\n"
+      "     region: {type: box, min: [0, 0, 0.03], max: [0.02, 0.02, 0.04]}}\nstages:\n");
+  EXPECT_NO_THROW(parseScenario(test::replaceOnce(withRate, "particles: [3]", "particles: [14]"), kFile));
+  const std::string text = test::replaceOnce(withRate, "particles: [3]", "particles: [15]");
+  test::expectParseError(text, kFile, lineOf(text, "particles: [15]"), "measure[1].particles",
+                         {"ids from 0 to 14", "found 15"}, " for a rate insertion's total");
+  // Without a total the count is open: no id is refused.
+  const std::string open = test::replaceOnce(withRate, "count: 5,", "");
+  EXPECT_NO_THROW(parseScenario(test::replaceOnce(open, "particles: [3]", "particles: [100]"), kFile));
+}
+
 TEST(MeasureErrors, DrumThatIsNotACylinder) {
   expectError("drum: drum", "drum: bin", "measure[4].drum", {"a cylinder wall", "'bin', a box wall"});
   expectError("drum: drum", "drum: drums", "measure[4].drum", {"'drums'", "did you mean 'drum'?"});

@@ -34,8 +34,7 @@ inline std::pair<long long, long long> shareOfGroups(const std::uint32_t* offset
                                                      long long groups) {
   const long long threads = omp_get_num_threads(), t = omp_get_thread_num();
   if (threads == 1) return {0, groups};
-  const auto before = [&](long long item) { return static_cast<double>(offset[item]); };
-  const double total = before(n);
+  const double total = static_cast<double>(offset[n]);
   // The first group whose work starts at or after thread t's share.
   const auto firstAt = [&](long long share) -> long long {
     if (share <= 0) return 0;
@@ -44,7 +43,7 @@ inline std::pair<long long, long long> shareOfGroups(const std::uint32_t* offset
     long long lo = 0, hi = groups;
     while (lo < hi) {
       const long long mid = (lo + hi) / 2;
-      if (before(std::min(n, mid * size)) < target) lo = mid + 1;
+      if (static_cast<double>(offset[std::min(n, mid * size)]) < target) lo = mid + 1;
       else hi = mid;
     }
     return lo;

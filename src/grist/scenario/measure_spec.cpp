@@ -234,12 +234,15 @@ void checkMeasureReferences(const MeasureSpec& m, const Scenario& s) {
     }
   }
   // Particle ids are given in insertion order from 0; they must be planned.
+  // A rate insertion with a total inserts at most that many; one without,
+  // or an insertion by mass, leaves the count open and the ids unchecked.
   if (!m.particleIds.empty()) {
     long long planned = 0;
     bool known = true;
     for (const auto& in : s.inserts) {
       if (in.mode == InsertSpec::Mode::Count) planned += in.count;
       else if (in.mode == InsertSpec::Mode::Explicit) planned += static_cast<long long>(in.positions.size());
+      else if (in.mode == InsertSpec::Mode::Rate && in.count > 0) planned += in.count;
       else known = false;
     }
     for (long long id : m.particleIds)
