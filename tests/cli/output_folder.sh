@@ -11,23 +11,9 @@ pid=
 trap '[[ -n $pid ]] && kill $pid 2>/dev/null; rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+source "$(dirname "$0")/small_bin.sh"
 scenario() {  # $1 = duration of the last stage
-cat <<YAML
-simulation: {name: folder, seed: 5, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
-materials:
-  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
-interactions:
-  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
-particles:
-  bead: {material: glass, shape: sphere, diameter: 2.0e-3}
-walls:
-  bin: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03], material: glass}
-insert:
-  - {particles: bead, count: 100, region: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03]}}
-stages:
-  - {name: fall, duration: $1}
-output: {interval: 0.005, series: [energy], checkpoint: {interval: 0.01, keep: 2}}
-YAML
+  small_bin_scenario folder 100 "$1" "{interval: 0.005, series: [energy], checkpoint: {interval: 0.01, keep: 2}}"
 }
 scenario 100 > "$tmp/long.yaml"
 scenario 0.02 > "$tmp/short.yaml"

@@ -10,25 +10,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
+source "$(dirname "$0")/small_bin.sh"
 scenario() {  # $1 = output.plots
-cat <<YAML
-simulation: {name: plotted, seed: 5, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
-materials:
-  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
-interactions:
-  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
-particles:
-  bead: {material: glass, shape: sphere, diameter: 2.0e-3}
-walls:
-  bin: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03], material: glass}
-insert:
-  - {particles: bead, count: 60, region: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03]}}
-stages:
-  - {name: fall, duration: 0.01}
-output: {interval: 0.002, series: [energy, walls], plots: $1}
-measure:
-  - {type: bed_height}
-YAML
+  small_bin_scenario plotted 60 0.01 "{interval: 0.002, series: [energy, walls], plots: $1}" \
+    "measure:
+  - {type: bed_height}"
 }
 is_png() { [[ -s $1 ]] && [[ $(head -c 8 "$1" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]]; }
 scenario false > "$tmp/off.yaml"

@@ -11,22 +11,8 @@ if (( cores < 2 )); then echo "one core: nothing to show"; exit 77; fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
-cat > "$tmp/s.yaml" <<YAML
-simulation: {name: bind, seed: 5, gravity: [0, 0, -9.81], timestep: {auto: 0.2}}
-materials:
-  glass: {density: 2500, youngs_modulus: 5.0e6, poisson_ratio: 0.3}
-interactions:
-  - {between: [glass, glass], restitution: 0.5, static_friction: 0.5}
-particles:
-  bead: {material: glass, shape: sphere, diameter: 2.0e-3}
-walls:
-  bin: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03], material: glass}
-insert:
-  - {particles: bead, count: 100, region: {type: box, min: [0, 0, 0], max: [0.012, 0.012, 0.03]}}
-stages:
-  - {name: fall, duration: 0.002}
-output: {interval: 0.001, series: [energy]}
-YAML
+source "$(dirname "$0")/small_bin.sh"
+small_bin_scenario bind 100 0.002 "{interval: 0.001, series: [energy]}" > "$tmp/s.yaml"
 for bind in true spread close; do
   out=$tmp/out-$bind
   env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_PROC_BIND=$bind "$grist" run "$tmp/s.yaml" --out "$out" --threads 2 --quiet \
